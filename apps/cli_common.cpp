@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "apps/cli_common.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace driftstrip::app {
+
+void FrameArgs::add_to(CLI::App& cmd) {
+  cmd.add_option("--units", units, "length unit of the file: mm, cm, m, in, ft")->capture_default_str();
+  cmd.add_option("--up", up, "vertical axis of the file: z, or y (then (x,y,z) -> (x,-z,y))")->capture_default_str();
+  cmd.add_option("--translate", translate, "DX,DY,DZ (m) added after scaling: put midship at x = 0, the baseline at z = 0");
+  cmd.add_flag("--keel-to-zero", keel_to_zero, "shift z so that the lowest point is on the baseline z = 0");
+}
+
+Eigen::Vector3d parse_triple(const std::string& text, const std::string& option) {
+  std::istringstream in(text);
+  Eigen::Vector3d v;
+  std::string cell;
+  for (int i = 0; i < 3; ++i) {
+    if (!std::getline(in, cell, ',')) throw InputError(option + " expects three numbers 'a,b,c', got '" + text + "'");
+    char* end = nullptr;
+    v[i] = std::strtod(cell.c_str(), &end);
+    if (end == cell.c_str() || *end != '\0' || !std::isfinite(v[i]))
+      throw InputError(option + ": '" + cell + "' is not a finite number");
+  }
+  if (std::getline(in, cell, ',')) throw InputError(option + " expects exactly three numbers, got '" + text + "'");
+  return v;
+}
+
+MeshFrame FrameArgs::frame() const {
+  MeshFrame f;
+  f.unit = parse_length_unit(units);
+  if (up != "z" && up != "y") throw InputError("--up must be 'z' or 'y', not '" + up + "'");
+  f.up = up[0];
+  if (!translate.empty()) f.translate_m = parse_triple(translate, "--translate");
+  f.keel_to_zero = keel_to_zero;
+  return f;
+}
+
+}  // namespace driftstrip::app

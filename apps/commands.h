@@ -1,0 +1,12 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file commands.h
+/// Registration of the subcommands. Each sets `exit_code` when it runs.
+#include <CLI/CLI.hpp>
+
+namespace driftstrip::app {
+
+/// check, hydrostatics, loft, wigley
+void add_mesh_commands(CLI::App& app, int& exit_code);
+
+}  // namespace driftstrip::app

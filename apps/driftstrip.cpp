@@ -1,0 +1,32 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// driftstrip: strip-theory seakeeping for a ship at a drift angle. Conventions: docs/conventions.md.
+#include <fmt/core.h>
+
+#include <CLI/CLI.hpp>
+#include <exception>
+
+#include "apps/cli_common.h"
+#include "apps/commands.h"
+
+int main(int argc, char** argv) {
+  using namespace driftstrip::app;
+  CLI::App app{"driftstrip: ship motions in waves at a drift angle (Alternative Strip Method).\n"
+               "Axes, units and sign conventions: docs/conventions.md"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "driftstrip 0.1.0");
+  int exit_code = kExitOk;
+  add_mesh_commands(app, exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : kExitInput;
+  } catch (const driftstrip::InputError& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return kExitInput;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return kExitDefect;
+  }
+  return exit_code;
+}

@@ -1,0 +1,4 @@
+# Speed is measured here with Google Benchmark, never in timed tests.
+add_executable(bench_geometry geometry_bench.cpp)
+target_link_libraries(bench_geometry PRIVATE geometry_core geometry_io geometry_cgal benchmark::benchmark)
+target_compile_definitions(bench_geometry PRIVATE DRIFTSTRIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

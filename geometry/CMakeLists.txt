@@ -1,0 +1,19 @@
+# geometry: meshes, hull checks, hydrostatics, lofting, rotation, slicing, offsets, SVG.
+# CGAL is confined to geometry_cgal (mesh_check.cpp, slicing.cpp): each CGAL translation unit
+# costs about 20 s and 1 GiB to compile, so nothing else includes a CGAL header.
+add_library(geometry_core STATIC
+  triangle_mesh.cpp
+  hydrostatics.cpp
+  loft.cpp
+  wigley.cpp
+  atomic_file.cpp
+  mesh_writers.cpp
+)
+target_include_directories(geometry_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(geometry_core PUBLIC Eigen3::Eigen)
+
+add_library(geometry_io STATIC mesh_io.cpp)
+target_link_libraries(geometry_io PUBLIC geometry_core PRIVATE assimp::assimp)
+
+add_library(geometry_cgal STATIC mesh_check.cpp)
+target_link_libraries(geometry_cgal PUBLIC geometry_core PRIVATE CGAL::CGAL)

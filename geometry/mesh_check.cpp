@@ -1,0 +1,145 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// One of the two translation units that include CGAL (the other is slicing.cpp).
+#include "geometry/mesh_check.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <set>
+#include <sstream>
+
+namespace driftstrip {
+namespace {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using SurfaceMesh = CGAL::Surface_mesh<Kernel::Point_3>;
+
+int find_root(std::vector<int>& parent, int i) {
+  while (parent[i] != i) i = parent[i] = parent[parent[i]];
+  return i;
+}
+
+}  // namespace
+
+MeshReport check_mesh(TriangleMesh& mesh, const MeshCheckOptions& opt) {
+  MeshReport r;
+  r.triangles = static_cast<int>(mesh.faces.size());
+  r.vertices = static_cast<int>(mesh.vertices.size());
+  if (mesh.faces.empty()) {
+    r.errors.push_back("the mesh has no triangles: give a surface mesh of the hull");
+    return r;
+  }
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i)
+    if (!mesh.vertices[i].allFinite()) {
+      r.errors.push_back("vertex " + std::to_string(i) + " has a non-finite coordinate (NaN or infinity): fix the export");
+      return r;
+    }
+  r.bounding_box = bounding_box(mesh);
+  const double size = (r.bounding_box[1] - r.bounding_box[0]).norm();
+
+  // Edge topology from the soup: how many faces use each undirected edge, and in which direction.
+  struct EdgeUse { int count = 0; int forward = 0; };
+  std::map<std::pair<int, int>, EdgeUse> edges;
+  std::set<std::array<int, 3>> face_keys;
+  std::vector<int> parent(mesh.vertices.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  for (int f = 0; f < r.triangles; ++f) {
+    const auto& t = mesh.faces[f];
+    std::array<int, 3> key = t;
+    std::sort(key.begin(), key.end());
+    if (!face_keys.insert(key).second) ++r.duplicate_faces;
+    if (face_area_vector(mesh, f).norm() <= 1e-12 * size * size) ++r.degenerate_faces;
+    for (int i = 0; i < 3; ++i) {
+      int a = t[i], b = t[(i + 1) % 3];
+      const bool fwd = a < b;
+      if (!fwd) std::swap(a, b);
+      auto& e = edges[{a, b}];
+      ++e.count;
+      if (fwd) ++e.forward;
+      parent[find_root(parent, a)] = find_root(parent, b);
+    }
+  }
+  r.border_z_min_m = INFINITY;
+  for (const auto& [e, u] : edges) {
+    if (u.count == 1) {
+      ++r.border_edges;
+      r.border_z_min_m = std::min({r.border_z_min_m, mesh.vertices[e.first].z(), mesh.vertices[e.second].z()});
+    } else if (u.count > 2) {
+      ++r.non_manifold_edges;
+    } else if (u.forward != 1) {
+      ++r.inconsistent_edges;
+    }
+  }
+  if (r.border_edges == 0) r.border_z_min_m = 0;
+  std::set<int> roots;
+  for (const auto& t : mesh.faces) roots.insert(find_root(parent, t[0]));
+  r.connected_components = static_cast<int>(roots.size());
+
+  if (r.duplicate_faces > 0)
+    r.errors.push_back(std::to_string(r.duplicate_faces) +
+                       " duplicated faces: the export wrote some triangles twice; remove duplicates in the CAD tool");
+  if (r.non_manifold_edges > 0)
+    r.errors.push_back(std::to_string(r.non_manifold_edges) +
+                       " non-manifold edges (three or more faces on one edge): the hull surface must be a single sheet; "
+                       "remove internal faces or duplicated shells");
+  if (r.inconsistent_edges > 0)
+    r.errors.push_back(std::to_string(r.inconsistent_edges) +
+                       " edges where neighbouring faces have opposite orientation: re-orient the faces consistently "
+                       "(e.g. 'unify normals' in the CAD or mesh tool)");
+  if (r.degenerate_faces > 0)
+    r.warnings.push_back(std::to_string(r.degenerate_faces) + " degenerate (zero-area) faces: they carry no area and are ignored");
+  if (r.connected_components > 1)
+    r.warnings.push_back(std::to_string(r.connected_components) +
+                         " separate bodies: hydrostatics add them up; check that no stray part (a rudder, a box) was exported");
+  if (r.border_edges > 0) {
+    std::ostringstream s;
+    s << r.border_edges << " border edges (open surface), lowest at z = " << r.border_z_min_m
+      << " m: an open deck is fine, but the waterline must lie below z = " << r.border_z_min_m << " m";
+    r.warnings.push_back(s.str());
+  }
+
+  // Orientation from the signed volume (valid for a closed hull or one open at the top).
+  r.signed_volume_m3 = signed_volume(mesh);
+  if (r.inconsistent_edges == 0 && r.non_manifold_edges == 0 && r.signed_volume_m3 < 0) {
+    r.inverted = true;
+    if (opt.repair_orientation) {
+      flip_orientation(mesh);
+      r.signed_volume_m3 = -r.signed_volume_m3;
+      r.warnings.push_back("the face normals pointed into the hull; they were flipped");
+    } else {
+      r.errors.push_back("the face normals point into the hull: flip them (or run without --no-repair)");
+    }
+  }
+
+  r.self_intersections = -1;
+  if (opt.test_self_intersections && r.non_manifold_edges == 0 && r.inconsistent_edges == 0 && r.duplicate_faces == 0) {
+    std::vector<Kernel::Point_3> points;
+    points.reserve(mesh.vertices.size());
+    for (const auto& v : mesh.vertices) points.emplace_back(v.x(), v.y(), v.z());
+    std::vector<std::vector<std::size_t>> polygons;
+    polygons.reserve(mesh.faces.size());
+    for (const auto& t : mesh.faces) polygons.push_back({std::size_t(t[0]), std::size_t(t[1]), std::size_t(t[2])});
+    namespace PMP = CGAL::Polygon_mesh_processing;
+    if (PMP::is_polygon_soup_a_polygon_mesh(polygons)) {
+      SurfaceMesh sm;
+      PMP::polygon_soup_to_polygon_mesh(points, polygons, sm);
+      std::vector<std::pair<SurfaceMesh::Face_index, SurfaceMesh::Face_index>> pairs;
+      PMP::self_intersections(sm, std::back_inserter(pairs));
+      r.self_intersections = static_cast<int>(pairs.size());
+      if (!pairs.empty())
+        r.errors.push_back(std::to_string(pairs.size()) +
+                           " pairs of intersecting faces: the surface crosses itself; repair the mesh before use");
+    } else {
+      r.warnings.push_back("vertices shared by separate fans of faces (pinched vertices): self-intersection test skipped");
+    }
+  }
+  return r;
+}
+
+}  // namespace driftstrip

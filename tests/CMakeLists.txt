@@ -1,0 +1,25 @@
+# Tests mirror the source tree: tests/geometry/<module>_test.cpp tests geometry/<module>.cpp.
+include(GoogleTest)
+set(DRIFTSTRIP_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "the shared/ folder beside the project (hull data)")
+
+function(driftstrip_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    DRIFTSTRIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    DRIFTSTRIP_SHARED_DIR="${DRIFTSTRIP_SHARED_DIR}"
+    DRIFTSTRIP_EXE="$<TARGET_FILE:driftstrip>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+driftstrip_test(geometry_tests
+  geometry/hydrostatics_test.cpp
+  geometry/loft_test.cpp
+  geometry/mesh_check_test.cpp
+  geometry/mesh_io_test.cpp)
+target_link_libraries(geometry_tests PRIVATE geometry_core geometry_io geometry_cgal)
+
+driftstrip_test(app_tests apps/cli_test.cpp)
+add_dependencies(app_tests driftstrip)
+target_link_libraries(app_tests PRIVATE geometry_core)

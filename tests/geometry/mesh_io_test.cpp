@@ -1,0 +1,99 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "geometry/mesh_io.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
+#include "geometry/atomic_file.h"
+#include "geometry/hydrostatics.h"
+#include "tests/geometry/test_meshes.h"
+
+namespace driftstrip {
+namespace {
+
+namespace fs = std::filesystem;
+
+class TempDir {
+ public:
+  TempDir() : path_(fs::temp_directory_path() / ("driftstrip_io_" + std::to_string(::getpid()))) { fs::create_directories(path_); }
+  ~TempDir() { fs::remove_all(path_); }
+  std::string file(const std::string& name) const { return (path_ / name).string(); }
+
+ private:
+  fs::path path_;
+};
+
+Hydrostatics sr108_hydro(const TriangleMesh& m) { return compute_hydrostatics(m, 9.5); }
+
+TEST(MeshIo, SameHydrostaticsInEveryFormatAndFrame) {
+  const LoadedMesh ref = load_mesh(testing::source_path("meshes/sr108.stl"));
+  const Hydrostatics h0 = sr108_hydro(ref.mesh);
+  TempDir dir;
+  struct Case {
+    std::string name;
+    MeshFormat format;
+    double scale;
+    bool y_up;
+    MeshFrame frame;
+  };
+  MeshFrame mm;
+  mm.unit = LengthUnit::Millimetre;
+  MeshFrame yup;
+  yup.up = 'y';
+  const std::vector<Case> cases = {{"a.obj", MeshFormat::Obj, 1, false, {}},       {"a.ply", MeshFormat::Ply, 1, false, {}},
+                                   {"a.off", MeshFormat::Off, 1, false, {}},       {"b.stl", MeshFormat::StlBinary, 1, false, {}},
+                                   {"t.stl", MeshFormat::StlAscii, 1, false, {}},  {"mm.stl", MeshFormat::StlBinary, 1000, false, mm},
+                                   {"yup.obj", MeshFormat::Obj, 1, true, yup}};
+  for (const auto& c : cases) {
+    TriangleMesh m = ref.mesh;
+    for (auto& v : m.vertices) {
+      v *= c.scale;
+      if (c.y_up) v = Eigen::Vector3d(v.x(), v.z(), -v.y());  // inverse of (x, y, z) -> (x, -z, y)
+    }
+    write_file_atomic(dir.file(c.name), mesh_to_string(m, c.format));
+    const LoadedMesh lm = load_mesh(dir.file(c.name), c.frame);
+    EXPECT_EQ(lm.mesh.faces.size(), ref.mesh.faces.size()) << c.name;
+    const Hydrostatics h = sr108_hydro(lm.mesh);
+    EXPECT_NEAR(h.volume_m3 / h0.volume_m3, 1.0, 1e-6) << c.name;
+    EXPECT_NEAR(h.center_of_buoyancy_m.x(), h0.center_of_buoyancy_m.x(), 1e-4) << c.name;
+    EXPECT_NEAR(h.center_of_buoyancy_m.z(), h0.center_of_buoyancy_m.z(), 1e-5) << c.name;
+    EXPECT_NEAR(h.waterplane_area_m2 / h0.waterplane_area_m2, 1.0, 1e-6) << c.name;
+    EXPECT_NEAR(h.km_transverse_m, h0.km_transverse_m, 1e-5) << c.name;
+  }
+}
+
+TEST(MeshIo, BadFilesGiveClearErrors) {
+  TempDir dir;
+  EXPECT_THROW(load_mesh(dir.file("missing.stl")), InputError);
+  write_file_atomic(dir.file("empty.stl"), "");
+  EXPECT_THROW(load_mesh(dir.file("empty.stl")), InputError);
+  write_file_atomic(dir.file("words.stl"), "this is not a mesh at all\nreally not\n");
+  EXPECT_THROW(load_mesh(dir.file("words.stl")), InputError);
+  const std::string bin = mesh_to_string(testing::box_mesh(1, 1, 1), MeshFormat::StlBinary);
+  write_file_atomic(dir.file("trunc.stl"), bin.substr(0, bin.size() - 30));
+  EXPECT_THROW(load_mesh(dir.file("trunc.stl")), InputError);
+  std::string ascii = mesh_to_string(testing::box_mesh(1, 1, 1), MeshFormat::StlAscii);
+  ascii.replace(ascii.find("vertex ") + 7, 1, "nan");
+  write_file_atomic(dir.file("nan.stl"), ascii);
+  EXPECT_THROW(load_mesh(dir.file("nan.stl")), InputError);
+  try {
+    load_mesh(dir.file("empty.stl"));
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("empty.stl"), std::string::npos);
+  }
+}
+
+TEST(MeshIo, StlIsWelded) {
+  TempDir dir;
+  const TriangleMesh box = testing::box_mesh(2, 1, 1);
+  write_file_atomic(dir.file("box.stl"), mesh_to_string(box, MeshFormat::StlBinary));
+  const LoadedMesh lm = load_mesh(dir.file("box.stl"));
+  EXPECT_EQ(lm.raw_vertices, 3 * static_cast<int>(box.faces.size()));
+  EXPECT_EQ(lm.mesh.vertices.size(), 8u);
+}
+
+}  // namespace
+}  // namespace driftstrip
