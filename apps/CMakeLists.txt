@@ -3,6 +3,7 @@
 add_library(driftstrip_app STATIC
   cli_common.cpp
   cmd_mesh.cpp
+  cmd_offsets.cpp
 )
 target_include_directories(driftstrip_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(driftstrip_app PUBLIC geometry_core geometry_io geometry_cgal

@@ -27,6 +27,13 @@ struct FrameArgs {
   MeshFrame frame() const;
 };
 
+/// Load a mesh, check it (without the self-intersection test) and print its warnings.
+/// @throws InputError with the first defect when it cannot serve as a hull
+TriangleMesh load_hull(const std::string& path, const FrameArgs& frame);
+
+/// Waterline z in the mesh frame from --draft (above the lowest point) or --waterline-z.
+double waterline_from_args(const TriangleMesh& mesh, double draft, double waterline_z);
+
 /// Parse "a,b,c" into three finite numbers. @throws InputError naming the option.
 Eigen::Vector3d parse_triple(const std::string& text, const std::string& option);
 

@@ -8,5 +8,7 @@ namespace driftstrip::app {
 
 /// check, hydrostatics, loft, wigley
 void add_mesh_commands(CLI::App& app, int& exit_code);
+/// offsets, svg
+void add_offset_commands(CLI::App& app, int& exit_code);
 
 }  // namespace driftstrip::app

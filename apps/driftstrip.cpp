@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "driftstrip 0.1.0");
   int exit_code = kExitOk;
   add_mesh_commands(app, exit_code);
+  add_offset_commands(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

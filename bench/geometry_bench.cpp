@@ -8,16 +8,17 @@
 #include "geometry/hydrostatics.h"
 #include "geometry/mesh_check.h"
 #include "geometry/mesh_io.h"
+#include "geometry/slicing.h"
 #include "geometry/wigley.h"
 
 namespace {
 using namespace driftstrip;
 
 const std::string& big_mesh_path() {
-  // Wigley III with 401 stations x 126 points per side: about 100k triangles.
+  // Wigley III with 251 stations x 101 points per side: about 100k triangles.
   static const std::string path = [] {
-    const std::string p = (std::filesystem::temp_directory_path() / "driftstrip_bench_100k.stl").string();
-    write_file_atomic(p, mesh_to_string(wigley_mesh(journee_wigley(3), 401, 126), MeshFormat::StlBinary));
+    const std::string p = (std::filesystem::temp_directory_path() / "driftstrip_bench_100k_v2.stl").string();
+    write_file_atomic(p, mesh_to_string(wigley_mesh(journee_wigley(3), 251, 101), MeshFormat::StlBinary));
     return p;
   }();
   return path;
@@ -47,6 +48,17 @@ void BM_HydrostaticsSr108(benchmark::State& state) {
   state.counters["triangles"] = lm.mesh.faces.size();
 }
 BENCHMARK(BM_HydrostaticsSr108)->Unit(benchmark::kMillisecond);
+
+// Slicing SR108 at 200 stations after loading (issue: drift-angle slicing; target < 100 ms on one core).
+void BM_SliceSr108_200Stations(benchmark::State& state) {
+  const LoadedMesh lm = load_mesh(std::string(DRIFTSTRIP_SOURCE_DIR) + "/meshes/sr108.stl");
+  SlicingOptions o;
+  o.drift_deg = static_cast<double>(state.range(0));
+  o.waterline_z_m = 9.5;
+  o.stations = 200;
+  for (auto _ : state) benchmark::DoNotOptimize(slice_hull(lm.mesh, o).stations.size());
+}
+BENCHMARK(BM_SliceSr108_200Stations)->Arg(0)->Arg(10)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 BENCHMARK_MAIN();

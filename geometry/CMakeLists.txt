@@ -8,6 +8,8 @@ add_library(geometry_core STATIC
   wigley.cpp
   atomic_file.cpp
   mesh_writers.cpp
+  offset_table.cpp
+  svg.cpp
 )
 target_include_directories(geometry_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(geometry_core PUBLIC Eigen3::Eigen)
@@ -15,5 +17,5 @@ target_link_libraries(geometry_core PUBLIC Eigen3::Eigen)
 add_library(geometry_io STATIC mesh_io.cpp)
 target_link_libraries(geometry_io PUBLIC geometry_core PRIVATE assimp::assimp)
 
-add_library(geometry_cgal STATIC mesh_check.cpp)
+add_library(geometry_cgal STATIC mesh_check.cpp slicing.cpp)
 target_link_libraries(geometry_cgal PUBLIC geometry_core PRIVATE CGAL::CGAL)

@@ -235,6 +235,13 @@ TriangleMesh loft_half_sections(const std::vector<HalfSection>& sections) {
       half.push_back(b);
     }
   }
+  // A face with all three corners on the centreplane (the knife edge of a pointed end meeting
+  // the keel) coincides with its own mirror image: the pair would be a zero-thickness fin.
+  half.erase(std::remove_if(half.begin(), half.end(),
+                            [&](const std::array<int, 3>& t) {
+                              return mesh.vertices[t[0]].y() == 0 && mesh.vertices[t[1]].y() == 0 && mesh.vertices[t[2]].y() == 0;
+                            }),
+             half.end());
   mesh.faces = half;
   for (auto t : half) {
     for (int& i : t) i = twin[i];

@@ -17,7 +17,9 @@ driftstrip_test(geometry_tests
   geometry/hydrostatics_test.cpp
   geometry/loft_test.cpp
   geometry/mesh_check_test.cpp
-  geometry/mesh_io_test.cpp)
+  geometry/mesh_io_test.cpp
+  geometry/offset_table_test.cpp
+  geometry/slicing_test.cpp)
 target_link_libraries(geometry_tests PRIVATE geometry_core geometry_io geometry_cgal)
 
 driftstrip_test(app_tests apps/cli_test.cpp)

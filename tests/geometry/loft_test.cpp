@@ -9,6 +9,7 @@
 
 #include "geometry/hydrostatics.h"
 #include "geometry/mesh_check.h"
+#include "geometry/wigley.h"
 #include "tests/geometry/test_meshes.h"
 
 namespace driftstrip {
@@ -76,5 +77,20 @@ TEST(Loft, ClosedOutwardMirrorSymmetric) {
   EXPECT_NEAR(h.center_of_buoyancy_m.y(), 0.0, 1e-12);  // round-off of the sums only
 }
 
+}  // namespace
+}  // namespace driftstrip
+
+namespace driftstrip {
+namespace {
+TEST(Loft, WigleyMeshesAreUsableHulls) {
+  // The pointed ends collapse onto the centreplane; no fin, no duplicate, no hole may remain.
+  for (int model : {1, 3}) {
+    TriangleMesh m = wigley_mesh(journee_wigley(model), 61, 21);
+    const MeshReport r = check_mesh(m);
+    EXPECT_TRUE(r.errors.empty()) << (r.errors.empty() ? "" : r.errors.front());
+    EXPECT_EQ(r.border_edges, 0);
+    EXPECT_EQ(r.self_intersections, 0);
+  }
+}
 }  // namespace
 }  // namespace driftstrip

@@ -1,0 +1,198 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The second of the two translation units that include CGAL (the other is mesh_check.cpp).
+#include "geometry/slicing.h"
+
+#include <CGAL/AABB_halfedge_graph_segment_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_slicer.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace driftstrip {
+namespace {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using SurfaceMesh = CGAL::Surface_mesh<Kernel::Point_3>;
+using Polyline = std::vector<Kernel::Point_3>;
+using HGSP = CGAL::AABB_halfedge_graph_segment_primitive<SurfaceMesh>;
+using AabbTraits = CGAL::AABB_traits<Kernel, HGSP>;
+using AabbTree = CGAL::AABB_tree<AabbTraits>;
+using Slicer = CGAL::Polygon_mesh_slicer<SurfaceMesh, Kernel>;
+
+/// Split one cut polyline (closed if its ends coincide) into the parts below z = 0.
+void wetted_parts(const Polyline& line, std::vector<SectionPiece>& out) {
+  std::vector<Eigen::Vector2d> p;
+  for (const auto& q : line) {
+    Eigen::Vector2d v(q.y(), q.z());
+    if (p.empty() || (v - p.back()).norm() > 0) p.push_back(v);
+  }
+  const bool closed = p.size() > 2 && p.front() == p.back();
+  if (closed) p.pop_back();
+  const std::size_t n = p.size();
+  if (n < 2) return;
+  auto wet = [&](std::size_t i) { return p[i].y() <= 0.0; };
+  bool any_dry = false;
+  for (std::size_t i = 0; i < n; ++i) any_dry |= !wet(i);
+  if (!any_dry) {
+    if (closed && n >= 3) {
+      SectionPiece s;
+      s.submerged = true;
+      s.points = p;
+      if (s.area_m2() < 0) std::reverse(s.points.begin(), s.points.end());
+      out.push_back(std::move(s));
+    }
+    return;
+  }
+  // Walk from a dry point once round (closed) or along (open) the polyline.
+  std::size_t start = 0;
+  if (closed)
+    while (wet(start)) ++start;
+  const std::size_t steps = closed ? n : n - 1;
+  std::vector<Eigen::Vector2d> arc;
+  bool in = !closed && wet(0);
+  if (in) arc.push_back(p[0]);  // an open polyline that starts under water (open bottom): kept as is
+  for (std::size_t k = 0; k < steps; ++k) {
+    const std::size_t i = (start + k) % n, j = (start + k + 1) % n;
+    const Eigen::Vector2d a = p[i], b = p[j];
+    if (!in && wet(j)) {  // entering the water between a (dry) and b
+      const double t = a.y() / (a.y() - b.y());
+      Eigen::Vector2d c = a + t * (b - a);
+      c.y() = 0.0;
+      arc.assign(1, c);
+      if ((b - c).norm() > 0) arc.push_back(b);
+      in = true;
+    } else if (in && !wet(j)) {  // leaving the water
+      const double t = a.y() / (a.y() - b.y());
+      Eigen::Vector2d c = a + t * (b - a);
+      c.y() = 0.0;
+      if ((c - arc.back()).norm() > 0) arc.push_back(c);
+      else arc.back().y() = 0.0;
+      SectionPiece s;
+      s.points = arc;
+      if (s.points.front().x() > s.points.back().x()) std::reverse(s.points.begin(), s.points.end());
+      if (s.points.size() >= 3) out.push_back(std::move(s));
+      arc.clear();
+      in = false;
+    } else if (in) {
+      arc.push_back(b);
+    }
+  }
+}
+
+}  // namespace
+
+struct HullSlicer::Impl {
+  SurfaceMesh mesh;
+  AabbTree tree;
+  std::unique_ptr<Slicer> slicer;
+};
+
+HullSlicer::HullSlicer(const TriangleMesh& m) : impl_(new Impl) {
+  std::vector<Kernel::Point_3> pts;
+  pts.reserve(m.vertices.size());
+  for (const auto& v : m.vertices) pts.emplace_back(v.x(), v.y(), v.z());
+  std::vector<std::vector<std::size_t>> polys;
+  polys.reserve(m.faces.size());
+  for (const auto& f : m.faces) polys.push_back({std::size_t(f[0]), std::size_t(f[1]), std::size_t(f[2])});
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  if (!PMP::is_polygon_soup_a_polygon_mesh(polys)) {
+    delete impl_;
+    throw InputError("the hull mesh is not a manifold surface; run 'driftstrip check' on it");
+  }
+  PMP::polygon_soup_to_polygon_mesh(pts, polys, impl_->mesh);
+  // One AABB tree of the edges, reused by every cut (CGAL mesh_slicer_example.cpp).
+  impl_->tree.insert(edges(impl_->mesh).first, edges(impl_->mesh).second, impl_->mesh);
+  impl_->tree.build();
+  impl_->slicer = std::make_unique<Slicer>(impl_->mesh, impl_->tree);
+}
+
+HullSlicer::~HullSlicer() { delete impl_; }
+
+std::vector<SectionPiece> HullSlicer::cut(double x0) const {
+  std::vector<Polyline> lines;
+  (*impl_->slicer)(Kernel::Plane_3(1, 0, 0, -x0), std::back_inserter(lines));
+  std::vector<SectionPiece> pieces;
+  for (const auto& l : lines) wetted_parts(l, pieces);
+  // Order the pieces from starboard to port; drop slivers with no area (a cut touching a keel
+  // point or a waterline tangent).
+  std::vector<SectionPiece> kept;
+  double amax = 0;
+  for (const auto& p : pieces) amax = std::max(amax, std::abs(p.area_m2()));
+  for (auto& p : pieces)
+    if (std::abs(p.area_m2()) > 1e-9 * std::max(amax, 1e-30) && p.area_m2() > 0) kept.push_back(std::move(p));
+  std::sort(kept.begin(), kept.end(), [](const SectionPiece& a, const SectionPiece& b) { return a.points.front().x() < b.points.front().x(); });
+  return kept;
+}
+
+OffsetTable slice_hull(const TriangleMesh& mesh, const SlicingOptions& opt) {
+  if (!(std::abs(opt.drift_deg) < 90))
+    throw InputError("the drift angle must lie strictly between -90 and 90 degrees, not " + std::to_string(opt.drift_deg) +
+                     ": at 90 degrees the ship moves sideways and there is no strip to cut along the track");
+  if (opt.stations < 2) throw InputError("at least 2 stations are needed, not " + std::to_string(opt.stations));
+  if (mesh.faces.empty()) throw InputError("the mesh has no faces");
+  const auto bb = bounding_box(mesh);
+  if (!(opt.waterline_z_m > bb[0].z()))
+    throw InputError("the waterline is at or below the keel: give a positive draft");
+  if (!(opt.waterline_z_m < bb[1].z()))
+    throw InputError("the draft puts the waterline at or above the deck (top of the hull z = " + std::to_string(bb[1].z()) + " m)");
+  // Travel frame: hull frame turned by +beta, i.e. the hull rotated by -beta (docs/conventions.md).
+  const double beta = opt.drift_deg * M_PI / 180.0;
+  TriangleMesh travel = rotate_about_z(mesh, -beta);
+  for (auto& v : travel.vertices) v.z() -= opt.waterline_z_m;
+
+  OffsetTable t;
+  t.source = opt.source;
+  t.source_hash = mesh_hash(mesh);
+  t.drift_deg = opt.drift_deg;
+  t.draft_m = opt.waterline_z_m - bb[0].z();
+  t.waterline_z_m = opt.waterline_z_m;
+  t.spacing = opt.spacing == StationSpacing::Uniform ? "uniform" : "cosine";
+  // Wetted extent along the track: submerged vertices and waterline crossings of edges.
+  double xmin = INFINITY, xmax = -INFINITY;
+  for (const auto& f : travel.faces)
+    for (int i = 0; i < 3; ++i) {
+      const auto& a = travel.vertices[f[i]];
+      const auto& b = travel.vertices[f[(i + 1) % 3]];
+      if (a.z() <= 0) {
+        xmin = std::min(xmin, a.x());
+        xmax = std::max(xmax, a.x());
+      }
+      if ((a.z() < 0) != (b.z() < 0)) {
+        const double x = a.x() + (0 - a.z()) / (b.z() - a.z()) * (b.x() - a.x());
+        xmin = std::min(xmin, x);
+        xmax = std::max(xmax, x);
+      }
+    }
+  t.x_min_m = xmin;
+  t.x_max_m = xmax;
+  const HullSlicer slicer(travel);
+  const int N = opt.stations;
+  const double L = xmax - xmin, xm = 0.5 * (xmin + xmax);
+  for (int i = 0; i < N; ++i) {
+    double a, b;
+    if (opt.spacing == StationSpacing::Uniform) {
+      a = xmin + L * i / N;
+      b = xmin + L * (i + 1) / N;
+    } else {
+      a = xm - 0.5 * L * std::cos(M_PI * i / N);
+      b = xm - 0.5 * L * std::cos(M_PI * (i + 1) / N);
+    }
+    Station s;
+    s.x_m = 0.5 * (a + b);
+    s.dx_m = b - a;
+    s.pieces = slicer.cut(s.x_m);
+    if (s.pieces.empty()) {
+      t.notes.push_back("station at x = " + std::to_string(s.x_m) + " m has no wetted part and was dropped");
+      continue;
+    }
+    t.stations.push_back(std::move(s));
+  }
+  return t;
+}
+
+}  // namespace driftstrip
