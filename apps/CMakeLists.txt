@@ -1,12 +1,20 @@
 # The one program, `driftstrip`, with subcommands (CLI11). Only apps/ knows about files,
 # options and progress output.
+# The case-file layer on its own, so that the fuzzer links only it and toml++.
+add_library(driftstrip_case STATIC case_file.cpp)
+target_include_directories(driftstrip_case PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(driftstrip_case PUBLIC geometry_core tomlplusplus::tomlplusplus)
+
 add_library(driftstrip_app STATIC
   cli_common.cpp
   cmd_mesh.cpp
   cmd_offsets.cpp
+  cmd_section.cpp
+  cmd_solve.cpp
+  solve_setup.cpp
 )
 target_include_directories(driftstrip_app PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(driftstrip_app PUBLIC geometry_core geometry_io geometry_cgal
+target_link_libraries(driftstrip_app PUBLIC driftstrip_case solver geometry_core geometry_io geometry_cgal Threads::Threads
   CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 
 add_executable(driftstrip driftstrip.cpp)

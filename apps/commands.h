@@ -10,5 +10,9 @@ namespace driftstrip::app {
 void add_mesh_commands(CLI::App& app, int& exit_code);
 /// offsets, svg
 void add_offset_commands(CLI::App& app, int& exit_code);
+/// solve
+void add_solve_command(CLI::App& app, int& exit_code);
+/// section
+void add_section_command(CLI::App& app, int& exit_code);
 
 }  // namespace driftstrip::app

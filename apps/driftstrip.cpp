@@ -17,6 +17,8 @@ int main(int argc, char** argv) {
   int exit_code = kExitOk;
   add_mesh_commands(app, exit_code);
   add_offset_commands(app, exit_code);
+  add_section_command(app, exit_code);
+  add_solve_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -301,6 +301,36 @@ OffsetTable parse_offset_table(const std::string& text, const std::string& name)
   return t;
 }
 
+SectionPiece parse_contour_csv(const std::string& text, const std::string& path) {
+  std::istringstream in(text);
+  std::string line;
+  int n = 0;
+  bool header = false;
+  SectionPiece p;
+  while (std::getline(in, line)) {
+    ++n;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty() || line[0] == '#') continue;
+    if (!header) {
+      if (line != "y_m,z_m") throw InputError(path + ":" + std::to_string(n) + ": expected the header 'y_m,z_m'");
+      header = true;
+      continue;
+    }
+    const auto comma = line.find(',');
+    if (comma == std::string::npos) throw InputError(path + ":" + std::to_string(n) + ": expected two columns 'y,z'");
+    char* e1 = nullptr;
+    char* e2 = nullptr;
+    const std::string a = line.substr(0, comma), b = line.substr(comma + 1);
+    const double y = std::strtod(a.c_str(), &e1), z = std::strtod(b.c_str(), &e2);
+    if (e1 == a.c_str() || *e1 != '\0' || e2 == b.c_str() || *e2 != '\0' || !std::isfinite(y) || !std::isfinite(z))
+      throw InputError(path + ":" + std::to_string(n) + ": expected two finite numbers 'y_m,z_m', found '" + line + "'");
+    p.points.emplace_back(y, z);
+  }
+  if (!header) throw InputError(path + ": no header 'y_m,z_m'");
+  validate_piece(p, path);
+  return p;
+}
+
 std::string offset_table_to_csv(const OffsetTable& t) {
   std::ostringstream o;
   o << "# driftstrip offsets, drift_deg " << num(t.drift_deg) << ", draft_m " << num(t.draft_m) << ", source " << t.source

@@ -60,6 +60,10 @@ std::string offset_table_to_pdstrip(const OffsetTable& t, std::vector<std::strin
 /// The classic table (thesis Table 3.2): per station and waterline, starboard and port half-breadths.
 std::string offset_table_to_half_breadth_table(const OffsetTable& t, int waterlines);
 
+/// Parse a contour CSV (header y_m,z_m; one point per row, from the starboard waterline round the
+/// keel to the port waterline) and validate it. @throws InputError naming the file and line
+SectionPiece parse_contour_csv(const std::string& text, const std::string& name);
+
 /// Check a contour as the solver needs it (ordering, waterline ends, finite values).
 /// @throws InputError naming `where` and the point
 void validate_piece(const SectionPiece& p, const std::string& where);

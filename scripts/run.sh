@@ -1,13 +1,16 @@
 #!/usr/bin/env bash
-# The main job on the bundled SR108 default: installs what is missing, builds, and writes the
-# results into out/sr108 (see README.md). SPDX-License-Identifier: GPL-3.0-or-later
+# The main job on the bundled SR108 default: installs what is missing, builds, checks the mesh,
+# prints its hydrostatics and solves examples/sr108_drift.toml into out/sr108 (README.md).
+# SPDX-License-Identifier: GPL-3.0-or-later
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 "$root/scripts/setup.sh"
 exe="${DRIFTSTRIP_BUILD_DIR:-$root/build}/apps/driftstrip"
 out="$root/out/sr108"
-mkdir -p "$out"
-"$exe" check "$root/meshes/sr108.stl" | tee "$out/check.txt"
-"$exe" hydrostatics "$root/meshes/sr108.stl" --draft 9.5 --lpp 175 | tee "$out/hydrostatics.txt"
+mkdir -p "$root/out"
+"$exe" check "$root/meshes/sr108.stl"
+"$exe" hydrostatics "$root/meshes/sr108.stl" --draft 9.5 --lpp 175
+"$exe" solve "$root/examples/sr108_drift.toml" -o "$out"
+"$exe" check "$root/meshes/sr108.stl" > "$out/check.txt"
 "$exe" hydrostatics "$root/meshes/sr108.stl" --draft 9.5 --lpp 175 --json > "$out/hydrostatics.json"
-echo "driftstrip: results in $out"
+echo "driftstrip: results in $out (see README.md for the list of files)"

@@ -22,6 +22,15 @@ driftstrip_test(geometry_tests
   geometry/slicing_test.cpp)
 target_link_libraries(geometry_tests PRIVATE geometry_core geometry_io geometry_cgal)
 
-driftstrip_test(app_tests apps/cli_test.cpp)
+driftstrip_test(app_tests apps/cli_test.cpp apps/solve_test.cpp)
 add_dependencies(app_tests driftstrip)
-target_link_libraries(app_tests PRIVATE geometry_core)
+target_link_libraries(app_tests PRIVATE driftstrip_app)
+
+driftstrip_test(fuzz_corpus_tests fuzz/corpus_test.cpp)
+target_link_libraries(fuzz_corpus_tests PRIVATE driftstrip_case geometry_core)
+
+driftstrip_test(solver_tests
+  solver/strip_test.cpp
+  solver/motions_test.cpp
+  solver/seakeeping_test.cpp)
+target_link_libraries(solver_tests PRIVATE solver geometry_io geometry_cgal)

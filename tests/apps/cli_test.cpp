@@ -61,4 +61,27 @@ TEST(Cli, BadInputExitsNonZeroWithAMessage) {
   EXPECT_NE(r.status, 0);
 }
 
+TEST(Cli, OffsetsRefuseBadArgumentsAndLeaveNoFile) {
+  const std::string out = ::testing::TempDir() + "/driftstrip_cli_offsets.off";
+  std::filesystem::remove(out);
+  for (const std::string bad : {"--drift 90", "--stations 1", "--draft 12", "--drift 5 --format xml", "--draft -1"}) {
+    const std::string args = bad.find("--draft") == std::string::npos ? " --draft 9.5 " + bad : " " + bad;
+    const RunResult r = run("offsets " + kSr108 + args + " -o " + out);
+    EXPECT_EQ(r.status, 2) << bad << ": " << r.out;
+    EXPECT_NE(r.out.find("error:"), std::string::npos) << r.out;
+    EXPECT_FALSE(std::filesystem::exists(out)) << bad;
+  }
+  const RunResult ok = run("offsets " + kSr108 + " --draft 9.5 --drift 5 --stations 12 -o " + out);
+  EXPECT_EQ(ok.status, 0) << ok.out;
+  EXPECT_TRUE(std::filesystem::exists(out));
+  const std::string svg = ::testing::TempDir() + "/driftstrip_cli.svg";
+  const RunResult s = run("svg " + out + " -o " + svg);
+  EXPECT_EQ(s.status, 0) << s.out;
+  EXPECT_TRUE(std::filesystem::exists(svg));
+  const RunResult bad = run("svg " + kSr108 + " -o " + svg + ".2");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.out.find("not a driftstrip offset file"), std::string::npos) << bad.out;
+  EXPECT_FALSE(std::filesystem::exists(svg + ".2"));
+}
+
 }  // namespace

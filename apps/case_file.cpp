@@ -1,0 +1,275 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "apps/case_file.h"
+
+#include <cmath>
+#include <filesystem>
+#include <set>
+#include <toml++/toml.h>
+
+#include "geometry/atomic_file.h"
+#include "geometry/triangle_mesh.h"
+
+namespace driftstrip::app {
+namespace {
+
+/// Reads one table, remembering which keys were used so that unknown ones are reported.
+class Section {
+ public:
+  Section(const toml::table* t, std::string name, std::string file) : t_(t), name_(std::move(name)), file_(std::move(file)) {}
+  bool present() const { return t_ != nullptr; }
+
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
+    std::string where = file_;
+    if (t_) {
+      if (const toml::node* n = t_->get(key)) where += ":" + std::to_string(n->source().begin.line);
+      else where += ":" + std::to_string(t_->source().begin.line);
+    }
+    throw InputError(where + ": [" + name_ + "] " + key + ": " + what);
+  }
+
+  const toml::node* node(const std::string& key) {
+    used_.insert(key);
+    return t_ ? t_->get(key) : nullptr;
+  }
+
+  std::optional<double> number(const std::string& key) {
+    const toml::node* n = node(key);
+    if (!n) return std::nullopt;
+    double v;
+    if (auto i = n->as_integer()) v = static_cast<double>(i->get());
+    else if (auto f = n->as_floating_point()) v = f->get();
+    else fail(key, "expected a number");
+    if (!std::isfinite(v)) fail(key, "expected a finite number");
+    return v;
+  }
+  double required_number(const std::string& key, const std::string& meaning) {
+    auto v = number(key);
+    if (!v) fail(key, "missing: " + meaning);
+    return *v;
+  }
+  double positive(const std::string& key, const std::string& meaning) {
+    const double v = required_number(key, meaning);
+    if (!(v > 0)) fail(key, "must be positive, found " + std::to_string(v));
+    return v;
+  }
+  std::optional<std::string> string(const std::string& key) {
+    const toml::node* n = node(key);
+    if (!n) return std::nullopt;
+    if (auto s = n->as_string()) return s->get();
+    fail(key, "expected a string");
+  }
+  std::optional<bool> boolean(const std::string& key) {
+    const toml::node* n = node(key);
+    if (!n) return std::nullopt;
+    if (auto b = n->as_boolean()) return b->get();
+    fail(key, "expected true or false");
+  }
+  std::optional<int> integer(const std::string& key) {
+    const toml::node* n = node(key);
+    if (!n) return std::nullopt;
+    if (auto i = n->as_integer()) {
+      if (i->get() < -1000000 || i->get() > 1000000) fail(key, "out of range");
+      return static_cast<int>(i->get());
+    }
+    fail(key, "expected a whole number");
+  }
+  /// A number or an array of numbers.
+  std::optional<std::vector<double>> numbers(const std::string& key) {
+    const toml::node* n = node(key);
+    if (!n) return std::nullopt;
+    std::vector<double> out;
+    auto take = [&](const toml::node& e) {
+      if (auto i = e.as_integer()) out.push_back(static_cast<double>(i->get()));
+      else if (auto f = e.as_floating_point()) out.push_back(f->get());
+      else fail(key, "expected numbers");
+      if (!std::isfinite(out.back())) fail(key, "expected finite numbers");
+    };
+    if (auto a = n->as_array()) {
+      for (const auto& e : *a) take(e);
+      if (out.empty()) fail(key, "the list is empty");
+    } else {
+      take(*n);
+    }
+    return out;
+  }
+  const toml::table* table(const std::string& key) {
+    const toml::node* n = node(key);
+    if (!n) return nullptr;
+    if (auto t = n->as_table()) return t;
+    fail(key, "expected an inline table { ... }");
+  }
+  void no_unknown_keys() const {
+    if (!t_) return;
+    for (const auto& [k, v] : *t_)
+      if (!used_.count(std::string(k.str())))
+        throw InputError(file_ + ":" + std::to_string(v.source().begin.line) + ": [" + name_ + "] unknown key '" +
+                         std::string(k.str()) + "'" + hint());
+  }
+  void set_hint(std::string h) { hint_ = std::move(h); }
+
+ private:
+  std::string hint() const { return hint_.empty() ? "" : " (known keys: " + hint_ + ")"; }
+  const toml::table* t_;
+  std::string name_, file_, hint_;
+  std::set<std::string> used_;
+};
+
+}  // namespace
+
+SolveCase read_case(const std::string& path) {
+  if (!std::filesystem::exists(path)) throw InputError(path + ": no such case file");
+  return parse_case(read_file(path), path, true);
+}
+
+SolveCase parse_case(const std::string& text, const std::string& path, bool check_files) {
+  namespace fs = std::filesystem;
+  toml::table root;
+  try {
+    root = toml::parse(text, path);
+  } catch (const toml::parse_error& e) {
+    throw InputError(path + ":" + std::to_string(e.source().begin.line) + ": not valid TOML: " + std::string(e.description()));
+  }
+  SolveCase c;
+  c.case_path = fs::absolute(path).string();
+  const fs::path dir = fs::absolute(path).parent_path();
+  auto resolve = [&](const std::string& p) { return fs::path(p).is_absolute() ? p : (dir / p).lexically_normal().string(); };
+
+  const std::set<std::string> known_tables{"hull", "mass", "environment", "sections", "damping", "conditions", "output"};
+  for (const auto& [k, v] : root)
+    if (!known_tables.count(std::string(k.str())))
+      throw InputError(path + ":" + std::to_string(v.source().begin.line) + ": unknown table or key '" + std::string(k.str()) +
+                       "' (known: [hull], [mass], [environment], [sections], [damping], [conditions], [output])");
+  auto table_of = [&](const char* name) -> const toml::table* {
+    const toml::node* n = root.get(name);
+    if (!n) return nullptr;
+    if (auto t = n->as_table()) return t;
+    throw InputError(path + ":" + std::to_string(n->source().begin.line) + ": '" + name + "' must be a table [" + name + "]");
+  };
+
+  {
+    Section s(table_of("hull"), "hull", path);
+    if (!s.present()) throw InputError(path + ": missing table [hull] with mesh (or offsets), draft_m and lpp_m");
+    s.set_hint("mesh, offsets, draft_m, lpp_m, units, up, translate_m");
+    const auto mesh = s.string("mesh"), off = s.string("offsets");
+    if (mesh.has_value() == off.has_value()) s.fail("mesh", "give exactly one of mesh = \"path\" and offsets = \"path\"");
+    if (mesh) c.mesh_path = resolve(*mesh);
+    if (off) c.offsets_path = resolve(*off);
+    const std::string& file = mesh ? c.mesh_path : c.offsets_path;
+    if (check_files && !fs::exists(file)) s.fail(mesh ? "mesh" : "offsets", "no such file: " + file);
+    c.draft_m = s.positive("draft_m", "the draft (m) above the lowest point of the hull");
+    c.lpp_m = s.positive("lpp_m", "the length between perpendiculars (m)");
+    if (auto u = s.string("units")) c.units = *u;
+    if (auto u = s.string("up")) c.up = *u;
+    if (auto t = s.numbers("translate_m")) {
+      if (t->size() != 3) s.fail("translate_m", "expected [dx, dy, dz]");
+      c.translate_m = Eigen::Vector3d((*t)[0], (*t)[1], (*t)[2]);
+    }
+    s.no_unknown_keys();
+  }
+  {
+    Section s(table_of("mass"), "mass", path);
+    if (!s.present()) throw InputError(path + ": missing table [mass] with kg_m and radius_of_gyration_m = { roll, pitch, yaw }");
+    s.set_hint("kg_m, lcg_m, mass_kg, radius_of_gyration_m, products_of_inertia_kg_m2");
+    c.kg_m = s.positive("kg_m", "the height of the centre of gravity above the baseline (m)");
+    c.lcg_m = s.number("lcg_m");
+    if (auto m = s.number("mass_kg")) {
+      if (!(*m > 0)) s.fail("mass_kg", "must be positive");
+      c.mass_kg = m;
+    }
+    const toml::table* r = s.table("radius_of_gyration_m");
+    if (!r) s.fail("radius_of_gyration_m", "missing: { roll = kxx, pitch = kyy, yaw = kzz } in metres");
+    Section rs(r, "mass.radius_of_gyration_m", path);
+    rs.set_hint("roll, pitch, yaw");
+    c.radius_of_gyration_m = Eigen::Vector3d(rs.positive("roll", "kxx (m)"), rs.positive("pitch", "kyy (m)"), rs.positive("yaw", "kzz (m)"));
+    rs.no_unknown_keys();
+    if (const toml::table* p = s.table("products_of_inertia_kg_m2")) {
+      Section ps(p, "mass.products_of_inertia_kg_m2", path);
+      ps.set_hint("xy, xz, yz");
+      c.products_of_inertia_kg_m2 = Eigen::Vector3d(ps.number("xy").value_or(0), ps.number("xz").value_or(0), ps.number("yz").value_or(0));
+      ps.no_unknown_keys();
+    }
+    s.no_unknown_keys();
+  }
+  {
+    Section s(table_of("environment"), "environment", path);
+    s.set_hint("rho_kg_m3, g_m_s2");
+    if (auto v = s.number("rho_kg_m3")) c.rho_kg_m3 = *v;
+    if (auto v = s.number("g_m_s2")) c.g_m_s2 = *v;
+    if (!(c.rho_kg_m3 > 0)) s.fail("rho_kg_m3", "must be positive");
+    if (!(c.g_m_s2 > 0)) s.fail("g_m_s2", "must be positive");
+    s.no_unknown_keys();
+  }
+  {
+    Section s(table_of("sections"), "sections", path);
+    s.set_hint("stations, panels, spacing, irregular_frequency_removal");
+    if (auto v = s.integer("stations")) c.stations = *v;
+    if (c.stations < 4 || c.stations > 400) s.fail("stations", "must be from 4 to 400");
+    if (auto v = s.integer("panels")) c.panels = *v;
+    if (c.panels < 8 || c.panels > 400) s.fail("panels", "must be from 8 to 400");
+    if (auto v = s.string("spacing")) c.spacing = *v;
+    if (c.spacing != "uniform" && c.spacing != "cosine") s.fail("spacing", "must be \"uniform\" or \"cosine\"");
+    if (auto v = s.boolean("irregular_frequency_removal")) c.irregular_frequency_removal = *v;
+    s.no_unknown_keys();
+  }
+  {
+    Section s(table_of("damping"), "damping", path);
+    s.set_hint("roll_critical_fraction");
+    if (auto v = s.number("roll_critical_fraction")) c.roll_critical_fraction = *v;
+    if (!(c.roll_critical_fraction >= 0 && c.roll_critical_fraction < 1)) s.fail("roll_critical_fraction", "must be from 0 to 1");
+    s.no_unknown_keys();
+  }
+  {
+    Section s(table_of("conditions"), "conditions", path);
+    if (!s.present()) throw InputError(path + ": missing table [conditions] with froude (or speed_kn), heading_deg and wave lengths");
+    s.set_hint("froude, speed_kn, drift_deg, heading_deg, wavelength_over_lpp, omega_rad_s");
+    const auto fr = s.numbers("froude"), kn = s.numbers("speed_kn");
+    if (fr.has_value() == kn.has_value()) s.fail("froude", "give exactly one of froude = [...] and speed_kn = [...]");
+    if (fr) c.froude = *fr;
+    if (kn) c.speed_kn = *kn;
+    for (double v : c.froude)
+      if (v < 0 || v > 1) s.fail("froude", "Froude numbers must lie from 0 to 1");
+    for (double v : c.speed_kn)
+      if (v < 0 || v > 100) s.fail("speed_kn", "speeds must lie from 0 to 100 kn");
+    if (auto v = s.numbers("drift_deg")) c.drift_deg = *v;
+    for (double b : c.drift_deg)
+      if (!(std::abs(b) < 90)) s.fail("drift_deg", "drift angles must lie strictly between -90 and 90 degrees");
+    if (auto v = s.numbers("heading_deg")) c.heading_deg = *v;
+    const toml::node* wl = s.node("wavelength_over_lpp");
+    const auto om = s.numbers("omega_rad_s");
+    if ((wl != nullptr) == om.has_value()) s.fail("wavelength_over_lpp", "give exactly one of wavelength_over_lpp = { from, to, count } and omega_rad_s = [...]");
+    if (wl) {
+      if (const toml::table* t = wl->as_table()) {
+        Section ws(t, "conditions.wavelength_over_lpp", path);
+        ws.set_hint("from, to, count");
+        const double from = ws.positive("from", "shortest wave length / Lpp"), to = ws.positive("to", "longest wave length / Lpp");
+        const auto n = ws.integer("count");
+        if (!n || *n < 1 || *n > 10000) ws.fail("count", "a whole number from 1 to 10000");
+        if (*n > 1 && !(to > from)) ws.fail("to", "must be larger than from");
+        for (int i = 0; i < *n; ++i) c.wavelength_over_lpp.push_back(*n == 1 ? from : from + (to - from) * i / (*n - 1));
+        ws.no_unknown_keys();
+      } else {
+        c.wavelength_over_lpp = *s.numbers("wavelength_over_lpp");
+      }
+      for (double v : c.wavelength_over_lpp)
+        if (!(v > 0)) s.fail("wavelength_over_lpp", "wave lengths must be positive");
+    } else {
+      c.omega_rad_s = *om;
+      for (double v : c.omega_rad_s)
+        if (!(v > 0)) s.fail("omega_rad_s", "wave frequencies must be positive");
+    }
+    s.no_unknown_keys();
+  }
+  {
+    Section s(table_of("output"), "output", path);
+    s.set_hint("plots, offsets");
+    if (auto v = s.boolean("plots")) c.plots = *v;
+    if (auto v = s.boolean("offsets")) c.offsets = *v;
+    s.no_unknown_keys();
+  }
+  if (!c.offsets_path.empty())
+    for (double b : c.drift_deg)
+      if (b != 0) throw InputError(path + ": [conditions] drift_deg: a case with offsets = \"...\" holds one fixed cut; give a mesh to solve at other drift angles");
+  return c;
+}
+
+}  // namespace driftstrip::app

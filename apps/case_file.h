@@ -1,0 +1,58 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file case_file.h
+/// The TOML case file of `driftstrip solve` (docs/formats.md#case-file), read with toml++ and
+/// validated: every error names the key (and line) and what was expected.
+#include <Eigen/Dense>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace driftstrip::app {
+
+/// A validated case. Paths are absolute (resolved against the case file's folder).
+struct SolveCase {
+  std::string case_path;
+  // [hull]
+  std::string mesh_path;                 ///< either a mesh ...
+  std::string offsets_path;              ///< ... or a native offset file (drift 0 only)
+  double draft_m = 0;
+  double lpp_m = 0;
+  std::string units = "m", up = "z";
+  Eigen::Vector3d translate_m{0, 0, 0};
+  // [mass]
+  double kg_m = 0;                       ///< centre of gravity above the baseline
+  std::optional<double> lcg_m;           ///< design frame; default: the LCB
+  Eigen::Vector3d radius_of_gyration_m{0, 0, 0};   ///< roll, pitch, yaw
+  Eigen::Vector3d products_of_inertia_kg_m2{0, 0, 0};  ///< Ixy, Ixz, Iyz about G, hull axes
+  std::optional<double> mass_kg;         ///< default rho * volume
+  // [environment]
+  double rho_kg_m3 = 1025.0, g_m_s2 = 9.81;
+  // [sections]
+  int stations = 24;
+  int panels = 40;
+  std::string spacing = "uniform";
+  bool irregular_frequency_removal = true;
+  // [damping]
+  double roll_critical_fraction = 0.05;
+  // [conditions]
+  std::vector<double> froude;            ///< or from speed_kn
+  std::vector<double> speed_kn;
+  std::vector<double> drift_deg{0.0};
+  std::vector<double> heading_deg{180.0};
+  std::vector<double> wavelength_over_lpp;   ///< either these ...
+  std::vector<double> omega_rad_s;           ///< ... or these
+  // [output]
+  bool plots = true;
+  bool offsets = true;                   ///< write the offset table and body plan per drift angle
+};
+
+/// Read and validate a case file.
+/// @throws InputError naming the file, the key and the line
+SolveCase read_case(const std::string& path);
+
+/// Parse case-file text as if read from `path` (relative paths resolve against its folder).
+/// @param[in] check_files when false, missing mesh files are not an error (fuzzing, tests)
+SolveCase parse_case(const std::string& text, const std::string& path, bool check_files = true);
+
+}  // namespace driftstrip::app

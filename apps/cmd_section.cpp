@@ -1,0 +1,146 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// `driftstrip section`: 2D added mass, damping and exciting forces of one section.
+#include <fmt/core.h>
+
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "apps/cli_common.h"
+#include "apps/commands.h"
+#include "geometry/atomic_file.h"
+#include "geometry/offset_table.h"
+#include "solver/section_bem.h"
+#include "solver/section_panels.h"
+
+namespace driftstrip::app {
+namespace {
+
+struct SectionArgs {
+  std::string contour;
+  double semicircle = NAN;
+  std::vector<double> rectangle;
+  std::string offsets;
+  int station = 0;
+  int panels = 40;
+  std::vector<double> omega;
+  std::string roll_axis = "0,0";
+  double rho = 1025, g = 9.81;
+  bool no_removal = false;
+  std::string output;
+  std::vector<double> excitation_heading;
+};
+
+SectionGeometry build_geometry(const SectionArgs& a, std::string& what) {
+  int given = (!a.contour.empty()) + (!std::isnan(a.semicircle)) + (!a.rectangle.empty()) + (!a.offsets.empty());
+  if (given != 1) throw InputError("give exactly one of --contour, --semicircle, --rectangle and --offsets");
+  if (a.panels < 4 || a.panels > 2000) throw InputError("--panels must be from 4 to 2000");
+  SectionGeometry g;
+  if (!std::isnan(a.semicircle)) {
+    if (!(a.semicircle > 0)) throw InputError("--semicircle R must be positive");
+    SectionContour c;
+    for (int i = 0; i <= a.panels; ++i) {
+      const double t = M_PI + M_PI * i / a.panels;
+      c.points.emplace_back(a.semicircle * std::cos(t), a.semicircle * std::sin(t));
+    }
+    c.points.front().y() = c.points.back().y() = 0.0;
+    g.pieces.push_back(c);
+    what = fmt::format("semicircle R = {} m, {} panels", a.semicircle, a.panels);
+    return g;
+  }
+  if (!a.rectangle.empty()) {
+    if (a.rectangle.size() != 2 || !(a.rectangle[0] > 0) || !(a.rectangle[1] > 0)) throw InputError("--rectangle takes B T, both positive");
+    const double B = a.rectangle[0], T = a.rectangle[1];
+    SectionPiece p;
+    p.points = {{-B / 2, 0}, {-B / 2, -T}, {B / 2, -T}, {B / 2, 0}};
+    g.pieces.push_back(panel_contour(p, a.panels, 30.0));
+    what = fmt::format("rectangle B = {} m, T = {} m, {} panels", B, T, a.panels);
+    return g;
+  }
+  if (!a.contour.empty()) {
+    g.pieces.push_back(panel_contour(parse_contour_csv(read_file(a.contour), a.contour), a.panels));
+    what = fmt::format("contour {}, {} panels", a.contour, a.panels);
+    return g;
+  }
+  const OffsetTable t = parse_offset_table(read_file(a.offsets), a.offsets);
+  if (a.station < 1 || a.station > static_cast<int>(t.stations.size()))
+    throw InputError(fmt::format("--station must be from 1 to {} for {}", t.stations.size(), a.offsets));
+  int skipped = 0;
+  g = station_geometry(t.stations[a.station - 1], a.panels, &skipped);
+  if (skipped) fmt::print(stderr, "warning: {} submerged pieces of station {} are left out\n", skipped, a.station);
+  what = fmt::format("{} station {} (x = {} m, drift {} deg), {} panels", a.offsets, a.station, t.stations[a.station - 1].x_m, t.drift_deg, a.panels);
+  return g;
+}
+
+int run_section(const SectionArgs& a) {
+  std::string what;
+  const SectionGeometry geom = build_geometry(a, what);
+  validate_section(geom);
+  if (a.omega.empty()) throw InputError("--omega needs at least one frequency");
+  for (double w : a.omega)
+    if (!(w > 0) || !std::isfinite(w)) throw InputError("--omega: frequencies must be positive, found " + std::to_string(w));
+  if (!(a.rho > 0) || !(a.g > 0)) throw InputError("--rho and --g must be positive");
+  const Eigen::Vector3d axis = parse_triple(a.roll_axis + ",0", "--roll-axis Y,Z");
+  BemOptions opt;
+  opt.rho_kg_m3 = a.rho;
+  opt.g_m_s2 = a.g;
+  opt.roll_axis_m = Eigen::Vector2d(axis.x(), axis.y());
+  opt.remove_irregular_frequencies = !a.no_removal;
+  const char* modes[3] = {"sway", "heave", "roll"};
+  std::ostringstream o;
+  o << "# driftstrip section coefficients per metre of length: " << what << "; rho " << a.rho << ", g " << a.g << ", roll axis ("
+    << axis.x() << ", " << axis.y() << "), irregular-frequency removal " << (a.no_removal ? "off" : "on")
+    << "; docs/conventions.md\n";
+  o << "omega_rad_s,mode_i,mode_j,added_mass,damping\n";
+  std::ostringstream x;
+  x << "# sectional exciting force per unit wave amplitude (N/m per m; roll N m/m per m), beam seas; phase lead on the crest at y = 0\n";
+  x << "omega_rad_s,heading_deg,mode,froude_krylov_re,froude_krylov_im,diffraction_re,diffraction_im,amplitude,phase_deg\n";
+  for (double w : a.omega) {
+    const RadiationSolution r = solve_radiation(geom, w, opt);
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        if (!std::isfinite(r.added_mass(i, j)) || !std::isfinite(r.damping(i, j)))
+          throw std::runtime_error(fmt::format("non-finite coefficient at omega = {} rad/s: stage 'section'", w));
+        o << fmt::format("{:.10g},{},{},{:.10g},{:.10g}\n", w, modes[i], modes[j], r.added_mass(i, j), r.damping(i, j));
+      }
+    for (double h : a.excitation_heading) {
+      const double hm = std::fmod(std::fmod(h, 360.0) + 360.0, 360.0);
+      if (std::abs(hm - 90) > 1e-9 && std::abs(hm - 270) > 1e-9)
+        throw InputError("--excitation-heading: a 2D section takes beam seas, 90 (waves to port) or 270 (to starboard)");
+      const SectionExcitation e = solve_beam_diffraction(geom, w, std::abs(hm - 90) < 1e-9 ? +1 : -1, opt);
+      for (int j = 0; j < 3; ++j)
+        x << fmt::format("{:.10g},{:g},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}\n", w, hm, modes[j], e.froude_krylov(j).real(),
+                         e.froude_krylov(j).imag(), e.diffraction(j).real(), e.diffraction(j).imag(), std::abs(e.total(j)),
+                         std::arg(e.total(j)) * 180 / M_PI);
+    }
+  }
+  std::string text = o.str();
+  if (!a.excitation_heading.empty()) text += "\n" + x.str();
+  if (a.output.empty()) std::cout << text;
+  else write_file_atomic(a.output, text);
+  return kExitOk;
+}
+
+}  // namespace
+
+void add_section_command(CLI::App& app, int& exit_code) {
+  auto sa = std::make_shared<SectionArgs>();
+  auto* s = app.add_subcommand("section", "2D added mass, damping (and beam-sea exciting forces) of one section");
+  s->add_option("--contour", sa->contour, "CSV with header y_m,z_m, starboard waterline -> keel -> port waterline");
+  s->add_option("--semicircle", sa->semicircle, "semicircle of radius R (m)");
+  s->add_option("--rectangle", sa->rectangle, "rectangle B T (m)")->expected(2);
+  s->add_option("--offsets", sa->offsets, "native offset file; with --station K");
+  s->add_option("--station", sa->station, "station number in --offsets (1-based)");
+  s->add_option("--panels", sa->panels, "panels on the contour")->capture_default_str();
+  s->add_option("--omega", sa->omega, "frequencies (rad/s)")->required()->delimiter(',');
+  s->add_option("--roll-axis", sa->roll_axis, "Y,Z of the roll axis (m)")->capture_default_str();
+  s->add_option("--rho", sa->rho, "density (kg/m^3)")->capture_default_str();
+  s->add_option("--g", sa->g, "gravity (m/s^2)")->capture_default_str();
+  s->add_flag("--no-irregular-removal", sa->no_removal, "do not remove irregular frequencies (for comparison)");
+  s->add_option("--excitation-heading", sa->excitation_heading, "also beam-sea exciting forces: 90 or 270 deg")->delimiter(',');
+  s->add_option("-o,--output", sa->output, "CSV file (default: standard output)");
+  s->callback([sa, &exit_code] { exit_code = run_section(*sa); });
+}
+
+}  // namespace driftstrip::app

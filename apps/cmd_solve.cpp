@@ -1,0 +1,316 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// `driftstrip solve CASE.toml -o DIR`: the whole pipeline for every drift angle, speed, heading
+// and wave of a case; writes tidy CSV, JSON and SVG plots (docs/formats.md#solve-outputs).
+#include <fmt/core.h>
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "apps/case_file.h"
+#include "apps/cli_common.h"
+#include "apps/commands.h"
+#include "apps/progress.h"
+#include "apps/solve_setup.h"
+#include "geometry/atomic_file.h"
+#include "geometry/hydrostatics.h"
+#include "geometry/slicing.h"
+#include "geometry/svg.h"
+#include "solver/seakeeping.h"
+
+namespace driftstrip::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* kModes[5] = {"sway", "heave", "roll", "pitch", "yaw"};
+
+std::string g17(double v) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.10g", v);
+  return b;
+}
+
+struct SolveArgs {
+  std::string case_file;
+  std::string output;
+  int threads = 0;
+};
+
+/// Natural period of hull-frame mode j at zero speed by fixed-point iteration on
+/// omega = sqrt(C/(M + A(omega))), with the added mass of the travel-frame strips turned into
+/// hull axes: the travel-frame diagonal would mix the hull's roll and pitch at a drift angle.
+double natural_period(SeakeepingSolver& s, int j, const Matrix5d& M, const Matrix5d& C, double beta) {
+  if (!(C(j, j) > 0)) return NAN;
+  double w = std::sqrt(C(j, j) / M(j, j));
+  for (int it = 0; it < 40; ++it) {
+    const double a = travel_to_hull_matrix(s.coefficients(w, 0.0).added_mass, beta)(j, j);
+    const double wn = std::sqrt(C(j, j) / (M(j, j) + a));
+    if (std::abs(wn - w) < 1e-6 * w) {
+      w = wn;
+      break;
+    }
+    w = 0.5 * (w + wn);
+  }
+  return 2 * M_PI / w;
+}
+
+std::string fmt_fr(double f) { return fmt::format("{:.3f}", f); }
+
+int run_solve(const SolveArgs& a) {
+  const SolveCase c = read_case(a.case_file);
+  const int threads = a.threads > 0 ? a.threads : std::max(1u, std::thread::hardware_concurrency());
+  if (a.threads < 0 || a.threads > 256) throw InputError("--threads must be from 1 to 256 (0: the number of cores)");
+  // Output goes to a temporary folder renamed into place at the end: a failed run leaves nothing.
+  const fs::path out(a.output);
+  if (fs::exists(out) && !(fs::is_directory(out) && (fs::exists(out / "summary.json") || fs::is_empty(out))))
+    throw InputError(a.output + ": exists and is not a driftstrip output folder (no summary.json): choose another -o");
+  const fs::path tmp = out.string() + ".partial";
+  fs::remove_all(tmp);
+  fs::create_directories(tmp);
+  struct Cleanup {
+    fs::path p;
+    bool keep = false;
+    ~Cleanup() {
+      std::error_code ec;
+      if (!keep) fs::remove_all(p, ec);
+    }
+  } cleanup{tmp};
+
+  if (!c.offsets_path.empty())
+    throw InputError(c.case_path + ": [hull] offsets: solving from an offset file is not supported yet; give mesh = \"...\"");
+  FrameArgs fa;
+  fa.units = c.units;
+  fa.up = c.up;
+  const TriangleMesh mesh0 = load_hull(c.mesh_path, fa);
+  TriangleMesh mesh = mesh0;
+  for (auto& v : mesh.vertices) v += c.translate_m;
+  const double zk = bounding_box(mesh)[0].z();
+  const double zw = zk + c.draft_m;
+  HydrostaticsOptions hopt;
+  hopt.rho_kg_m3 = c.rho_kg_m3;
+  hopt.lpp_m = c.lpp_m;
+  const Hydrostatics h0 = compute_hydrostatics(mesh, zw, hopt);
+  const double gm = h0.km_transverse_m - (c.kg_m + zk);
+  if (!(gm > 0))
+    throw InputError(c.case_path + ": [mass] kg_m = " + g17(c.kg_m) + " m is at or above the transverse metacentre (KM = " +
+                     g17(h0.km_transverse_m - zk) + " m): the ship is unstable (GM = " + g17(gm) + " m)");
+
+  MassProperties mh;
+  mh.mass_kg = c.mass_kg.value_or(c.rho_kg_m3 * h0.volume_m3);
+  mh.cog_m = Eigen::Vector3d(c.lcg_m.value_or(h0.center_of_buoyancy_m.x()), 0.0, c.kg_m + zk - zw);
+  const Eigen::Vector3d& k = c.radius_of_gyration_m;
+  mh.inertia_about_cog_kg_m2 = mh.mass_kg * k.cwiseProduct(k).asDiagonal().toDenseMatrix();
+  mh.inertia_about_cog_kg_m2(0, 1) = mh.inertia_about_cog_kg_m2(1, 0) = -c.products_of_inertia_kg_m2.x();
+  mh.inertia_about_cog_kg_m2(0, 2) = mh.inertia_about_cog_kg_m2(2, 0) = -c.products_of_inertia_kg_m2.y();
+  mh.inertia_about_cog_kg_m2(1, 2) = mh.inertia_about_cog_kg_m2(2, 1) = -c.products_of_inertia_kg_m2.z();
+  if (std::abs(mh.cog_m.x() - h0.center_of_buoyancy_m.x()) > 0.005 * c.lpp_m)
+    fmt::print(stderr, "warning: LCG {:.3f} m differs from the LCB {:.3f} m: the ship would trim; the motions are linearised about even keel\n",
+               mh.cog_m.x(), h0.center_of_buoyancy_m.x());
+
+  std::vector<double> speeds;
+  for (double f : c.froude) speeds.push_back(f * std::sqrt(c.g_m_s2 * c.lpp_m));
+  for (double kn : c.speed_kn) speeds.push_back(kn * 1852.0 / 3600.0);
+  std::vector<double> omegas = c.omega_rad_s;
+  for (double r : c.wavelength_over_lpp) omegas.push_back(std::sqrt(c.g_m_s2 * 2 * M_PI / (r * c.lpp_m)));
+
+  std::ostringstream raos, exc, coef;
+  const std::string keys = "drift_deg,heading_deg,froude,speed_m_s,omega_rad_s,omega_e_rad_s,wavelength_over_lpp,frame,mode,";
+  raos << "# driftstrip RAOs at the centre of gravity; amplitude m/m (translations) or rad/m (rotations), "
+          "amplitude_nondim per A or per kA; phase lead on the wave crest at the origin; docs/conventions.md\n"
+       << keys << "amplitude,phase_deg,amplitude_nondim\n";
+  exc << "# driftstrip exciting forces (N/m) and moments (N m/m) about the origin per wave amplitude; amplitude_nondim: "
+         "sway, heave / (rho g A L B), roll / (rho g A L B^2), pitch, yaw / (rho g A L^2 B); docs/conventions.md\n"
+      << keys << "amplitude,phase_deg,amplitude_nondim\n";
+  coef << "# driftstrip 3D added mass and damping, travel axes, about the origin (midship, waterline); SI; docs/conventions.md\n"
+       << "drift_deg,froude,speed_m_s,omega_e_rad_s,mode_i,mode_j,added_mass,damping\n";
+
+  const double B = h0.waterline_breadth_m, L = c.lpp_m, rgA = c.rho_kg_m3 * c.g_m_s2;
+  const double force_scale[5] = {rgA * L * B, rgA * L * B, rgA * L * B * B, rgA * L * L * B, rgA * L * L * B};
+  nlohmann::json summary;
+  summary["conventions"] = "docs/conventions.md";
+  summary["case"] = c.case_path;
+  summary["mesh"] = c.mesh_path;
+  summary["hydrostatics"] = {{"draft_m", c.draft_m},
+                             {"volume_m3", h0.volume_m3},
+                             {"displacement_t", h0.displacement_t},
+                             {"center_of_buoyancy_m", {h0.center_of_buoyancy_m.x(), h0.center_of_buoyancy_m.y(), h0.center_of_buoyancy_m.z()}},
+                             {"waterplane_area_m2", h0.waterplane_area_m2},
+                             {"center_of_flotation_m", {h0.center_of_flotation_m.x(), h0.center_of_flotation_m.y()}},
+                             {"bm_transverse_m", h0.bm_transverse_m},
+                             {"bm_longitudinal_m", h0.bm_longitudinal_m},
+                             {"gm_transverse_m", gm},
+                             {"block_coefficient", h0.block_coefficient}};
+  summary["mass"] = {{"mass_kg", mh.mass_kg},
+                     {"cog_m_hull_frame_from_waterline", {mh.cog_m.x(), mh.cog_m.y(), mh.cog_m.z()}},
+                     {"kg_m", c.kg_m},
+                     {"radius_of_gyration_m", {k.x(), k.y(), k.z()}}};
+  summary["inputs"] = {{"lpp_m", c.lpp_m},
+                       {"rho_kg_m3", c.rho_kg_m3},
+                       {"g_m_s2", c.g_m_s2},
+                       {"stations", c.stations},
+                       {"panels", c.panels},
+                       {"spacing", c.spacing},
+                       {"irregular_frequency_removal", c.irregular_frequency_removal},
+                       {"roll_critical_fraction", c.roll_critical_fraction},
+                       {"drift_deg", c.drift_deg},
+                       {"heading_deg", c.heading_deg},
+                       {"speed_m_s", speeds},
+                       {"omega_rad_s", omegas}};
+  nlohmann::json per_drift = nlohmann::json::array();
+
+  // results[(beta, heading, speed)] -> per omega
+  std::map<std::tuple<double, double, double>, std::vector<ConditionResult>> results;
+  const long total = static_cast<long>(c.drift_deg.size() * c.heading_deg.size() * speeds.size() * omegas.size());
+  Progress progress(total, "solve");
+  long done = 0, skipped = 0;
+  std::vector<OffsetTable> tables;
+  std::vector<std::string> table_labels;
+  if (c.offsets) fs::create_directories(tmp / "offsets");
+  for (double beta_deg : c.drift_deg) {
+    const double beta = beta_deg * M_PI / 180.0;
+    ProblemOptions po;
+    po.stations = c.stations;
+    po.panels = c.panels;
+    po.spacing = c.spacing == "cosine" ? StationSpacing::Cosine : StationSpacing::Uniform;
+    po.rho_kg_m3 = c.rho_kg_m3;
+    po.g_m_s2 = c.g_m_s2;
+    po.irregular_frequency_removal = c.irregular_frequency_removal;
+    po.roll_critical_fraction = c.roll_critical_fraction;
+    po.lpp_m = c.lpp_m;
+    po.source = c.mesh_path;
+    SeakeepingProblem p = make_problem(mesh, zw, beta_deg, mh, po);
+    for (const auto& n : p.table.notes) fmt::print(stderr, "note: drift {} deg: {}\n", beta_deg, n);
+    if (c.offsets) {
+      const std::string name = fmt::format("offsets/beta_{:g}.off", beta_deg);
+      write_file_atomic((tmp / name).string(), offset_table_to_text(p.table));
+      tables.push_back(p.table);
+      table_labels.push_back(fmt::format("beta = {:g} deg", beta_deg));
+    }
+    SeakeepingSolver solver(std::move(p));
+    if (solver.skipped_submerged_pieces() > 0)
+      fmt::print(stderr, "warning: drift {} deg: {} fully submerged section pieces (bulb, dome) are left out of the section solver\n",
+                 beta_deg, solver.skipped_submerged_pieces());
+    {
+      // All encounter frequencies of this drift angle, solved up front on the worker threads.
+      std::vector<double> we;
+      for (double speed : speeds)
+        for (double chi : c.heading_deg)
+          for (double w : omegas)
+            we.push_back(make_wave_condition(w, speed, chi * M_PI / 180.0, c.g_m_s2).omega_e_rad_s);
+      solver.precompute(we, threads);
+    }
+    std::set<std::pair<double, double>> coef_done;
+    for (double speed : speeds)
+      for (double chi : c.heading_deg) {
+        auto& list = results[{beta_deg, chi, speed}];
+        for (double w : omegas) {
+          ConditionResult r = solver.solve(speed, chi, w);
+          progress.update(++done);
+          if (!r.solved) {
+            ++skipped;
+            fmt::print(stderr, "note: drift {} deg, heading {} deg, Fn {:.3f}, omega {:.4f} rad/s: {}\n", beta_deg, chi, r.froude, w, r.note);
+            list.push_back(r);
+            continue;
+          }
+          const double kw = r.wave_number_1_m;
+          auto row = [&](std::ostringstream& o, const char* frame, int j, std::complex<double> v, double nondim) {
+            o << g17(beta_deg) << "," << g17(chi) << "," << g17(r.froude) << "," << g17(speed) << "," << g17(w) << "," << g17(r.omega_e_rad_s)
+              << "," << g17(r.wavelength_over_lpp) << "," << frame << "," << kModes[j] << "," << g17(std::abs(v)) << ","
+              << g17(std::arg(v) * 180 / M_PI) << "," << g17(nondim) << "\n";
+          };
+          for (const char* frame : {"travel", "hull"}) {
+            const Vector5cd& m = frame[0] == 't' ? r.motion_travel : r.motion_hull;
+            const Vector5cd& f = frame[0] == 't' ? r.force_travel : r.force_hull;
+            for (int j = 0; j < 5; ++j) {
+              row(raos, frame, j, m(j), j < 2 ? std::abs(m(j)) : std::abs(m(j)) / kw);
+              row(exc, frame, j, f(j), std::abs(f(j)) / force_scale[j]);
+            }
+          }
+          if (coef_done.insert({speed, r.omega_e_rad_s}).second)
+            for (int i = 0; i < 5; ++i)
+              for (int j = 0; j < 5; ++j)
+                coef << g17(beta_deg) << "," << g17(r.froude) << "," << g17(speed) << "," << g17(r.omega_e_rad_s) << "," << kModes[i] << ","
+                     << kModes[j] << "," << g17(r.added_mass(i, j)) << "," << g17(r.damping(i, j)) << "\n";
+          list.push_back(r);
+        }
+      }
+    // Hull-frame mass and restoring: the natural periods are the ship's own.
+    const Matrix5d M = rigid_body_mass_matrix(mh);
+    const Matrix5d C = hydrostatic_restoring(hydrostatic_data(h0, c.rho_kg_m3, c.g_m_s2), mh);
+    nlohmann::json d;
+    d["drift_deg"] = beta_deg;
+    d["stations"] = solver.stations().size();
+    d["section_solves"] = solver.section_solves();
+    d["natural_period_s"] = {{"heave", natural_period(solver, 1, M, C, beta)},
+                             {"roll", natural_period(solver, 2, M, C, beta)},
+                             {"pitch", natural_period(solver, 3, M, C, beta)}};
+    per_drift.push_back(d);
+  }
+  progress.finish();
+  summary["drift"] = per_drift;
+  summary["skipped_waves"] = skipped;
+  // Closed form without added mass, T = 2 pi kxx / sqrt(g GM) (e.g. Lewis 1989, PNA III, ch. 8).
+  summary["roll_natural_period_closed_form_no_added_mass_s"] = 2 * M_PI * k.x() / std::sqrt(c.g_m_s2 * gm);
+  write_file_atomic((tmp / "raos.csv").string(), raos.str());
+  write_file_atomic((tmp / "excitation.csv").string(), exc.str());
+  write_file_atomic((tmp / "coefficients.csv").string(), coef.str());
+  if (c.offsets && !tables.empty()) write_file_atomic((tmp / "offsets/body_plan.svg").string(), offsets_svg(tables, table_labels));
+
+  if (c.plots) {
+    fs::create_directories(tmp / "plots");
+    for (double speed : speeds)
+      for (double chi : c.heading_deg)
+        for (int kind = 0; kind < 2; ++kind)
+          for (int j = 0; j < 5; ++j)
+            for (const char* frame : {"travel", "hull"}) {
+            const bool travel = frame[0] == 't';
+            LinePlot plot;
+            const double fr = speed / std::sqrt(c.g_m_s2 * c.lpp_m);
+            const char* what = kind == 0 ? "motion" : "exciting force";
+            plot.title = fmt::format("{} {} ({} frame), heading {:g} deg, Fn {:.3f}", kModes[j], what, frame, chi, fr);
+            plot.x_label = "wave length / Lpp";
+            plot.y_label = kind == 0 ? (j < 2 ? fmt::format("{} / A", kModes[j]) : fmt::format("{} / kA", kModes[j]))
+                                     : fmt::format("|F_{}| nondimensional (excitation.csv)", kModes[j]);
+            for (double beta_deg : c.drift_deg) {
+              PlotSeries s;
+              s.label = fmt::format("beta = {:g} deg", beta_deg);
+              for (const auto& r : results[{beta_deg, chi, speed}]) {
+                if (!r.solved) continue;
+                s.x.push_back(r.wavelength_over_lpp);
+                const std::complex<double> v = kind == 0 ? (travel ? r.motion_travel(j) : r.motion_hull(j))
+                                                         : (travel ? r.force_travel(j) : r.force_hull(j));
+                s.y.push_back(kind == 0 ? (j < 2 ? std::abs(v) : std::abs(v) / r.wave_number_1_m) : std::abs(v) / force_scale[j]);
+              }
+              plot.series.push_back(std::move(s));
+            }
+            const std::string name =
+                fmt::format("plots/{}_{}_heading{:g}_fn{}_{}.svg", kind == 0 ? "rao" : "force", kModes[j], chi, fmt_fr(fr), frame);
+            write_file_atomic((tmp / name).string(), line_plot_svg(plot));
+          }
+  }
+  write_file_atomic((tmp / "summary.json").string(), summary.dump(2) + "\n");
+  if (fs::exists(out)) fs::remove_all(out);
+  fs::rename(tmp, out);
+  cleanup.keep = true;
+  fmt::print(stderr, "solved {} waves ({} skipped) for {} drift angles; results in {}\n", done - skipped, skipped, c.drift_deg.size(), a.output);
+  return kExitOk;
+}
+
+}  // namespace
+
+void add_solve_command(CLI::App& app, int& exit_code) {
+  auto sa = std::make_shared<SolveArgs>();
+  auto* s = app.add_subcommand("solve", "ship motions in regular waves for every drift angle, speed, heading and wave of a case");
+  s->add_option("CASE", sa->case_file, "TOML case file (docs/formats.md)")->required();
+  s->add_option("-o,--output", sa->output, "output folder (replaced if it holds an earlier driftstrip result)")->required();
+  s->add_option("--threads", sa->threads, "worker threads for the section solves (0: one per core); results are identical for any number")
+      ->capture_default_str();
+  s->callback([sa, &exit_code] { exit_code = run_solve(*sa); });
+}
+
+}  // namespace driftstrip::app

@@ -1,0 +1,227 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Deep-water 2D Green function, see green2d.h for the formulas and sources.
+#include "solver/green2d.h"
+
+#include "solver/complex_expint.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace driftstrip {
+namespace {
+
+using cd = std::complex<double>;
+constexpr double kPi = 3.14159265358979323846264338327950288;
+constexpr double kEulerGamma = 0.57721566490153286060651209008240243;
+
+/// 2D cross product a_y b_z - a_z b_y.
+inline double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+/// log(r^2) with the harmless convention log(0) := 0 (it is always multiplied by a zero length then).
+inline double log_sq(double r2) { return r2 > 0.0 ? std::log(r2) : 0.0; }
+
+/// Closed-form integrals of log|p - q| and d/dn_q log|p - q| over the straight segment a->b (length L,
+/// unit tangent t, unit normal n). With u = (p-a).t, w = (p-a).n, sigma = s - u:
+///   int log r ds = [sigma/2 log(sigma^2+w^2) - sigma + w atan(sigma/w)]  =  (sb log rb^2 - sa log ra^2)/2 - L + |w| theta
+///   int dlog r/dn_q ds = int (q-p).n / r^2 ds = -w int dsigma/(sigma^2 + w^2) = -sign(w) theta,
+/// theta in [0, pi] being the angle the segment subtends at p.
+/// @param[in] p         field point.
+/// @param[in] a, t, n   segment start, unit tangent and unit normal.
+/// @param[in] L         segment length.
+/// @param[in] log_ra_sq, log_rb_sq  log|p-a|^2, log|p-b|^2 (shared between neighbouring panels).
+/// @param[in] theta     subtended angle (from the node polar angles); ignored if on_segment.
+/// @param[in] on_segment  true if p is on the segment itself (w = 0, double-layer principal value 0).
+/// @param[out] single_layer  int log r ds.
+/// @param[out] double_layer  int dlog r/dn_q ds.
+inline void log_segment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& t,
+                        const Eigen::Vector2d& n, double L, double log_ra_sq, double log_rb_sq, double theta,
+                        bool on_segment, double& single_layer, double& double_layer) {
+  const Eigen::Vector2d pa = p - a;
+  const double u = pa.dot(t);
+  const double w = on_segment ? 0.0 : pa.dot(n);
+  if (on_segment) theta = 0.0;
+  const double sa = -u, sb = L - u;
+  single_layer = 0.5 * (sb * log_rb_sq - sa * log_ra_sq) - L + std::abs(w) * theta;
+  double_layer = w > 0.0 ? -theta : (w < 0.0 ? theta : 0.0);
+}
+
+/// Node values of the regular part from the shared quantities.
+/// @param[in] V, X     >= 0.
+/// @param[in] exp_mZ   e^{-Z}.
+/// @param[in] log_mZ   log(-Z) (upper side of the cut when X = 0).
+/// @return the WaveNode; Z = 0 gives the limits H = -gamma, Z log(-Z) = 0.
+inline WaveNode make_wave_node(double V, double X, cd exp_mZ, cd log_mZ) {
+  WaveNode w;
+  w.Z = cd(V, -X);
+  w.exp_mZ = exp_mZ;
+  if (V == 0.0 && X == 0.0) {
+    w.H = -kEulerGamma;
+    w.Z_log_mZ = 0.0;
+    return w;
+  }
+  w.H = exp_e1_plus_log(cd(-V, X), exp_mZ, log_mZ);
+  w.Z_log_mZ = w.Z * log_mZ;
+  return w;
+}
+
+/// Closed-form integrals of G_reg and dG_reg/dn_q over a piece of panel on which s_x = sign(y - xi) is
+/// constant, from node A to node B (length len). Z(s) = Z_A + c s with c = dZ/ds = K(-t_z + i s_x t_y), so
+///   int Re H ds = Re[(1/c) int H dZ],  int H dZ = -H + Z log(-Z) - Z + const   (H' = -F, int F dZ = -H + const)
+///   int G_reg ds = -2 Re[(dZlogZ - dH)/c] + 2 len (1 + log K) + 2 pi i dE/c
+///   int dG_reg/dn_q ds = -2K Re[(n_z - i s_x n_y)(-dH)/c] + 2 pi K (i n_z + s_x n_y) dE/c
+/// with dG_reg/dxi = -2K s_x (Im F + pi e^{-Z}), dG_reg/dzeta = -2K Re F - 2 pi i K e^{-Z}, d = B - A.
+/// @param[in] A, B   node values at the two ends.
+/// @param[in] t, n   unit tangent and normal of the panel.
+/// @param[in] sx     sign(y - xi) on this piece (+1 or -1).
+/// @param[in] len    length of the piece.
+/// @param[in] K      wave number.
+/// @param[in] c_len  2 (1 + log K).
+/// @param[in,out] acc  accumulated integrals.
+inline void regular_piece(const WaveNode& A, const WaveNode& B, const Eigen::Vector2d& t, const Eigen::Vector2d& n,
+                          double sx, double len, double K, double c_len, PanelIntegral& acc) {
+  // 1/c = conj(c)/K^2, |c| = K.
+  const cd inv_c = cd(-t.y(), -sx * t.x()) * (1.0 / K);
+  const cd dH = B.H - A.H;
+  const cd dZL = B.Z_log_mZ - A.Z_log_mZ;
+  const cd dE = B.exp_mZ - A.exp_mZ;
+  const cd dE_c = dE * inv_c;
+  acc.g += -2.0 * ((dZL - dH) * inv_c).real() + len * c_len + cd(-2.0 * kPi * dE_c.imag(), 2.0 * kPi * dE_c.real());
+  const cd wn(n.y(), -sx * n.x());  // n_z - i s_x n_y
+  const cd e_coef(sx * n.x(), n.y()); // s_x n_y + i n_z
+  acc.dg_dn += 2.0 * K * (wn * dH * inv_c).real() + (2.0 * kPi * K) * e_coef * dE_c;
+}
+
+}  // namespace
+
+WaveNode wave_node(double V, double X) {
+  const double eV = std::exp(-V);
+  const cd exp_mZ(eV * std::cos(X), eV * std::sin(X));
+  const cd log_mZ = (V == 0.0 && X == 0.0) ? cd(0.0) : std::log(cd(-V, X));  // (-V, +0) -> arg = +pi
+  return make_wave_node(V, X, exp_mZ, log_mZ);
+}
+
+std::complex<double> green2d_wave(double V, double X) {
+  const cd F = exp_e1(cd(-V, X));
+  const double eV = std::exp(-V);
+  const cd e(eV * std::cos(X), eV * std::sin(X));
+  return -2.0 * F.real() - cd(0.0, 2.0 * kPi) * e;
+}
+
+GreenPoint green2d(const Eigen::Vector2d& p, const Eigen::Vector2d& q, double K) {
+  GreenPoint g;
+  const double dy = p.x() - q.x();
+  const double r1sq = dy * dy + (p.y() - q.y()) * (p.y() - q.y());
+  const double r3sq = dy * dy + (p.y() + q.y()) * (p.y() + q.y());
+  g.split.log_r1 = 0.5 * std::log(r1sq);
+  g.split.log_r3 = 0.5 * std::log(r3sq);
+  const double V = std::max(0.0, -K * (p.y() + q.y()));
+  const double X = K * std::abs(dy);
+  const WaveNode w = wave_node(V, X);
+  g.split.regular = -2.0 * w.H.real() + 2.0 * std::log(K) - cd(0.0, 2.0 * kPi) * w.exp_mZ;
+  const cd F = w.H - std::log(cd(-V, X));
+  const double sx = dy >= 0.0 ? 1.0 : -1.0;
+  // dG_reg/dxi = -2K s_x (Im F + pi e^{-Z}),  dG_reg/dzeta = -2K Re F - 2 pi i K e^{-Z}   (H' = -F)
+  const cd dreg_dxi = -2.0 * K * sx * (F.imag() + kPi * w.exp_mZ);
+  const cd dreg_dzeta = -2.0 * K * F.real() - cd(0.0, 2.0 * kPi * K) * w.exp_mZ;
+  g.grad_q_regular << dreg_dxi, dreg_dzeta;
+  // Singular parts: d/dq log r1 = (q - p)/r1^2; d/dxi log r3 = -(y - xi)/r3^2, d/dzeta log r3 = (z + zeta)/r3^2.
+  g.grad_q << dreg_dxi - dy / r1sq - dy / r3sq, dreg_dzeta + (q.y() - p.y()) / r1sq + (p.y() + q.y()) / r3sq;
+  // Field-point gradient: G depends on y - xi, z - zeta (r1) and z + zeta (r3, V).
+  g.grad_p << -dreg_dxi + dy / r1sq + dy / r3sq, dreg_dzeta + (p.y() - q.y()) / r1sq + (p.y() + q.y()) / r3sq;
+  return g;
+}
+
+PolylineGreenIntegrator::PolylineGreenIntegrator(double K, const std::vector<Eigen::Vector2d>& nodes,
+                                                 const std::vector<Eigen::Vector2d>& normals)
+    : K_(K), log_K_(std::log(K)), two_log_K_plus_one_(2.0 * (1.0 + std::log(K))), nodes_(nodes) {
+  const std::size_t m = nodes_.size();
+  panels_.resize(m > 0 ? m - 1 : 0);
+  for (std::size_t j = 0; j + 1 < m; ++j) {
+    PanelFrame& f = panels_[j];
+    const Eigen::Vector2d d = nodes_[j + 1] - nodes_[j];
+    f.L = d.norm();
+    f.a = nodes_[j];
+    f.t = d / f.L;
+    f.n = normals[j];
+    f.am = Eigen::Vector2d(f.a.x(), -f.a.y());
+    f.tm = Eigen::Vector2d(f.t.x(), -f.t.y());
+    f.nm = Eigen::Vector2d(f.n.x(), -f.n.y());
+  }
+  src_plus_.resize(m);
+  src_minus_.resize(m);
+  for (std::size_t k = 0; k < m; ++k) {
+    const double e = std::exp(K * nodes_[k].y());
+    const double c = std::cos(K * nodes_[k].x()), s = std::sin(K * nodes_[k].x());
+    src_plus_[k] = cd(e * c, -e * s);
+    src_minus_[k] = cd(e * c, e * s);
+  }
+  terms_.resize(m);
+}
+
+void PolylineGreenIntegrator::integrate(const Eigen::Vector2d& p, int self_panel, PanelIntegral* out) {
+  const std::size_t m = nodes_.size();
+  const double y = p.x(), z = p.y();
+  // Field factors of e^{-Z} = e^{K(z+zeta)} e^{iK|y-xi|}: e^{Kz +/- iKy}.
+  const double ez = std::exp(K_ * z);
+  const cd fld_plus(ez * std::cos(K_ * y), ez * std::sin(K_ * y));
+  const cd fld_minus = std::conj(fld_plus);
+  constexpr double kHalfPi = 0.5 * kPi;
+  for (std::size_t k = 0; k < m; ++k) {
+    const Eigen::Vector2d& q = nodes_[k];
+    NodeTerms& nt = terms_[k];
+    const double dy = y - q.x();
+    const double dz1 = z - q.y(), dz3 = std::min(0.0, z + q.y());
+    const double r1sq = dy * dy + dz1 * dz1, r3sq = dy * dy + dz3 * dz3;
+    nt.log_r1_sq = log_sq(r1sq);
+    nt.log_r3_sq = log_sq(r3sq);
+    nt.phi1 = std::atan2(-dz1, -dy);  // polar angle of q - p
+    // arg(-Z) = atan2(X, -V) = atan2(|y - xi|, z + zeta) in [pi/2, pi]; the polar angle of q' - p,
+    // atan2(-(z+zeta), xi - y) in [0, pi], follows from it without a second atan2.
+    const double arg_mZ = std::atan2(std::abs(dy), dz3);
+    nt.phi3 = dy <= 0.0 ? arg_mZ - kHalfPi : 3.0 * kHalfPi - arg_mZ;
+    const double V = -K_ * dz3, X = K_ * std::abs(dy);
+    const cd exp_mZ = dy >= 0.0 ? fld_plus * src_plus_[k] : fld_minus * src_minus_[k];
+    const cd log_mZ(log_K_ + 0.5 * nt.log_r3_sq, arg_mZ);  // |Z| = K r3
+    nt.wave = make_wave_node(V, X, exp_mZ, log_mZ);
+  }
+  for (std::size_t j = 0; j + 1 < m; ++j) {
+    const PanelFrame& f = panels_[j];
+    const NodeTerms& A = terms_[j];
+    const NodeTerms& B = terms_[j + 1];
+    const bool self = static_cast<int>(j) == self_panel;
+    PanelIntegral acc;
+    // log r1 over the panel (subtended angle from the wrapped difference of polar angles, < pi off the
+    // panel), log r3 over its mirror image (both image nodes lie in z >= 0, angles in [0, pi], no wrap).
+    double dphi = B.phi1 - A.phi1;
+    if (dphi > kPi) dphi -= 2.0 * kPi;
+    if (dphi < -kPi) dphi += 2.0 * kPi;
+    double s1, d1, s3, d3;
+    log_segment(p, f.a, f.t, f.n, f.L, A.log_r1_sq, B.log_r1_sq, std::abs(dphi), self, s1, d1);
+    log_segment(p, f.am, f.tm, f.nm, f.L, A.log_r3_sq, B.log_r3_sq, std::abs(B.phi3 - A.phi3), false, s3, d3);
+    acc.g = s1 + s3;
+    acc.dg_dn = d1 + d3;
+    // Regular part, split where the panel crosses the vertical through p (s_x changes sign there).
+    const double da = y - f.a.x(), db = y - nodes_[j + 1].x();
+    if ((da > 0.0 && db < 0.0) || (da < 0.0 && db > 0.0)) {
+      const double s_star = da / f.t.x();  // xi(s*) = y
+      const double V = std::max(0.0, -K_ * (z + f.a.y() + s_star * f.t.y()));
+      const WaveNode mid = wave_node(V, 0.0);
+      regular_piece(A.wave, mid, f.t, f.n, da > 0.0 ? 1.0 : -1.0, s_star, K_, two_log_K_plus_one_, acc);
+      regular_piece(mid, B.wave, f.t, f.n, db > 0.0 ? 1.0 : -1.0, f.L - s_star, K_, two_log_K_plus_one_, acc);
+    } else {
+      const double sx = (da + db) < 0.0 ? -1.0 : 1.0;
+      regular_piece(A.wave, B.wave, f.t, f.n, sx, f.L, K_, two_log_K_plus_one_, acc);
+    }
+    out[j] = acc;
+  }
+}
+
+PanelIntegral integrate_green_panel(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                                    const Eigen::Vector2d& n, double K, bool p_is_midpoint) {
+  PolylineGreenIntegrator integ(K, {a, b}, {n});
+  PanelIntegral out;
+  integ.integrate(p, p_is_midpoint ? 0 : -1, &out);
+  return out;
+}
+
+}  // namespace driftstrip

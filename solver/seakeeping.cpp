@@ -1,0 +1,189 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "solver/seakeeping.h"
+
+#include <algorithm>
+#include <cmath>
+#include <atomic>
+#include <exception>
+#include <mutex>
+#include <sstream>
+#include <thread>
+#include <stdexcept>
+
+#include "solver/section_panels.h"
+
+namespace driftstrip {
+
+Vector5cd travel_to_hull(const Vector5cd& t, double beta, Complex surge) {
+  const double c = std::cos(beta), s = std::sin(beta);
+  Vector5cd h = t;
+  h(index(Mode::Sway)) = s * surge + c * t(index(Mode::Sway));
+  h(index(Mode::Roll)) = c * t(index(Mode::Roll)) - s * t(index(Mode::Pitch));
+  h(index(Mode::Pitch)) = s * t(index(Mode::Roll)) + c * t(index(Mode::Pitch));
+  return h;
+}
+
+Matrix6d hull_to_travel_6dof(double beta) {
+  const double c = std::cos(beta), s = std::sin(beta);
+  Eigen::Matrix3d r;  // R(-beta)
+  r << c, s, 0, -s, c, 0, 0, 0, 1;
+  Matrix6d t = Matrix6d::Zero();
+  t.topLeftCorner<3, 3>() = r;
+  t.bottomRightCorner<3, 3>() = r;
+  return t;
+}
+
+Matrix5d travel_to_hull_matrix(const Matrix5d& a, double beta) {
+  Matrix6d a6 = Matrix6d::Zero();
+  a6.bottomRightCorner<5, 5>() = a;
+  const Matrix6d t = hull_to_travel_6dof(beta);
+  return (t.transpose() * a6 * t).bottomRightCorner<5, 5>();
+}
+
+HydrostaticData hydrostatic_data(const Hydrostatics& h, double rho, double g) {
+  HydrostaticData d;
+  d.rho_kg_m3 = rho;
+  d.g_m_s2 = g;
+  const double A = h.waterplane_area_m2, xf = h.center_of_flotation_m.x(), yf = h.center_of_flotation_m.y();
+  d.waterplane_area_m2 = A;
+  d.int_x_dA_m3 = A * xf;
+  d.int_y_dA_m3 = A * yf;
+  d.int_x2_dA_m4 = h.waterplane_iyy_m4 + A * xf * xf;
+  d.int_y2_dA_m4 = h.waterplane_ixx_m4 + A * yf * yf;
+  d.int_xy_dA_m4 = h.waterplane_ixy_m4 + A * xf * yf;
+  d.volume_m3 = h.volume_m3;
+  d.centre_of_buoyancy_m = h.center_of_buoyancy_m - Eigen::Vector3d(0, 0, h.waterline_z_m);
+  return d;
+}
+
+MassProperties rotate_mass_about_z(const MassProperties& m, double psi) {
+  const Eigen::Matrix3d r = Eigen::AngleAxisd(psi, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  MassProperties o = m;
+  o.cog_m = r * m.cog_m;
+  o.inertia_about_cog_kg_m2 = r * m.inertia_about_cog_kg_m2 * r.transpose();
+  return o;
+}
+
+double encounter_frequency_hull(double omega, double k, double u, double v, double chi_hull) {
+  // The wave phase at a point moving with the ship: k (x cos chi_h + y sin chi_h) - omega t
+  // with x = u t, y = v t, so omega_e = omega - k (u cos chi_h + v sin chi_h).
+  return omega - k * (u * std::cos(chi_hull) + v * std::sin(chi_hull));
+}
+
+SeakeepingSolver::SeakeepingSolver(SeakeepingProblem problem) : p_(std::move(problem)) {
+  for (const auto& s : p_.table.stations) {
+    int skipped = 0;
+    StripStation st;
+    st.x_m = s.x_m;
+    st.weight_m = s.dx_m;
+    st.geometry = station_geometry(s, p_.panels, &skipped);
+    skipped_submerged_ += skipped;
+    if (!st.geometry.pieces.empty()) stations_.push_back(std::move(st));
+  }
+  if (stations_.size() < 2) throw std::invalid_argument("fewer than two stations have a wetted section");
+  mass_ = rigid_body_mass_matrix(p_.mass_travel);
+  restoring_ = hydrostatic_restoring(p_.hydro_travel, p_.mass_travel);
+}
+
+const std::vector<RadiationSolution>& SeakeepingSolver::sections_at(double omega_e) {
+  auto it = cache_.find(omega_e);
+  if (it != cache_.end()) return it->second;
+  auto sol = solve_stations(stations_, omega_e, p_.bem);
+  section_solves_ += static_cast<long>(stations_.size());
+  return cache_.emplace(omega_e, std::move(sol)).first->second;
+}
+
+void SeakeepingSolver::precompute(const std::vector<double>& omegas, int threads) {
+  std::vector<double> todo;
+  for (double w : omegas)
+    if (w >= kMinEncounterFrequency && !cache_.count(w) && std::find(todo.begin(), todo.end(), w) == todo.end()) todo.push_back(w);
+  if (todo.empty()) return;
+  const std::size_t ns = stations_.size();
+  std::vector<std::vector<RadiationSolution>> out(todo.size(), std::vector<RadiationSolution>(ns));
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  auto work = [&] {
+    for (std::size_t t; (t = next.fetch_add(1)) < todo.size() * ns;) {
+      const std::size_t f = t / ns, k = t % ns;
+      try {
+        out[f][k] = solve_radiation(stations_[k].geometry, todo[f], p_.bem);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(failure_mutex);
+        if (!failure) failure = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int i = 1; i < std::max(1, threads); ++i) pool.emplace_back(work);
+  work();
+  for (auto& th : pool) th.join();
+  if (failure) std::rethrow_exception(failure);
+  for (std::size_t f = 0; f < todo.size(); ++f) {
+    section_solves_ += static_cast<long>(ns);
+    cache_.emplace(todo[f], std::move(out[f]));
+  }
+}
+
+StripCoefficients SeakeepingSolver::coefficients(double omega_e, double speed) {
+  StripOptions so;
+  so.rho_kg_m3 = p_.bem.rho_kg_m3;
+  so.g_m_s2 = p_.bem.g_m_s2;
+  so.transom_terms = p_.transom_terms;
+  return strip_coefficients(stations_, sections_at(omega_e), speed, so);
+}
+
+ConditionResult SeakeepingSolver::solve(double speed, double heading_deg, double omega) {
+  ConditionResult r;
+  r.drift_deg = p_.table.drift_deg;
+  r.heading_deg = heading_deg;
+  r.speed_m_s = speed;
+  r.froude = p_.lpp_m > 0 ? speed / std::sqrt(p_.bem.g_m_s2 * p_.lpp_m) : 0.0;
+  const WaveCondition wave = make_wave_condition(omega, speed, heading_deg * M_PI / 180.0, p_.bem.g_m_s2);
+  r.omega_rad_s = omega;
+  r.omega_e_rad_s = wave.omega_e_rad_s;
+  r.wave_number_1_m = wave.wave_number_1_m;
+  r.wavelength_over_lpp = p_.lpp_m > 0 ? 2 * M_PI / wave.wave_number_1_m / p_.lpp_m : 0.0;
+  if (!(std::abs(wave.omega_e_rad_s) >= kMinEncounterFrequency)) {
+    std::ostringstream o;
+    o << "encounter frequency " << wave.omega_e_rad_s << " rad/s is near zero (the wave keeps pace with the ship): skipped";
+    r.note = o.str();
+    return r;
+  }
+  if (wave.omega_e_rad_s < 0) {
+    r.note = "negative encounter frequency (following seas faster than the ship): skipped";
+    return r;
+  }
+  const auto& sections = sections_at(wave.omega_e_rad_s);
+  StripOptions so;
+  so.rho_kg_m3 = p_.bem.rho_kg_m3;
+  so.g_m_s2 = p_.bem.g_m_s2;
+  so.transom_terms = p_.transom_terms;
+  const StripCoefficients coef = strip_coefficients(stations_, sections, speed, so);
+  const WaveExcitation exc = strip_excitation(stations_, sections, wave, so);
+  MotionOptions mo;
+  mo.roll_damping_fraction = p_.roll_critical_fraction;
+  const MotionResponse resp = solve_motions(mass_, coef.added_mass, coef.damping, restoring_, exc.total, wave, mo);
+  r.added_mass = coef.added_mass;
+  r.damping = coef.damping;
+  r.added_roll_damping = resp.added_roll_damping;
+  r.force_travel = exc.total;
+  r.froude_krylov_travel = exc.froude_krylov;
+  r.diffraction_travel = exc.diffraction;
+  // Translations at the centre of gravity: xi_t + xi_r x r_G (rotations are the same everywhere).
+  const Eigen::Vector3cd tg = translation_at_point(resp, p_.mass_travel.cog_m);
+  r.motion_travel = resp.xi;
+  r.motion_travel(index(Mode::Sway)) = tg.y();
+  r.motion_travel(index(Mode::Heave)) = tg.z();
+  const double beta = p_.table.drift_deg * M_PI / 180.0;
+  r.motion_hull = travel_to_hull(r.motion_travel, beta, tg.x());
+  r.force_hull = travel_to_hull(r.force_travel, beta);
+  for (int j = 0; j < 5; ++j)
+    if (!std::isfinite(std::abs(r.motion_travel(j))) || !std::isfinite(std::abs(r.force_travel(j))))
+      throw std::runtime_error("non-finite motion or force at omega = " + std::to_string(omega) + " rad/s, heading " +
+                               std::to_string(heading_deg) + " deg: stage 'motions'");
+  r.solved = true;
+  return r;
+}
+
+}  // namespace driftstrip

@@ -1,0 +1,113 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file seakeeping.h
+/// The staged pipeline for one drift angle: offset table (travel frame) -> panel sections ->
+/// section solutions per encounter frequency (cached) -> STF strip coefficients and exciting
+/// forces -> 5-DOF motions in the travel frame and, rotated, in the hull frame (docs/theory.md).
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "geometry/hydrostatics.h"
+#include "geometry/offset_table.h"
+#include "solver/modes.h"
+#include "solver/motions.h"
+#include "solver/strip.h"
+
+namespace driftstrip {
+
+/// Everything fixed for one drift angle.
+struct SeakeepingProblem {
+  OffsetTable table;                 ///< cut at drift_deg, travel frame
+  int panels = 40;                   ///< panels per station (shared out between pieces)
+  BemOptions bem;                    ///< density, gravity, irregular-frequency removal
+  MassProperties mass_travel;        ///< about the origin, travel axes
+  HydrostaticData hydro_travel;      ///< waterplane and volume, travel axes
+  double roll_critical_fraction = 0.05;
+  double lpp_m = 0;                  ///< for lambda/L
+  bool transom_terms = true;
+};
+
+/// Results for one wave.
+struct ConditionResult {
+  double drift_deg = 0, heading_deg = 0, speed_m_s = 0, froude = 0;
+  double omega_rad_s = 0, omega_e_rad_s = 0, wave_number_1_m = 0, wavelength_over_lpp = 0;
+  bool solved = false;               ///< false: skipped (see note)
+  std::string note;                  ///< why it was skipped, or a warning
+  Vector5cd motion_travel;           ///< at the centre of gravity, travel axes, per unit A (rad/m for rotations)
+  Vector5cd motion_hull;             ///< the same in hull axes
+  Vector5cd force_travel, force_hull;      ///< exciting forces/moments about the origin per unit A
+  Vector5cd froude_krylov_travel, diffraction_travel;
+  Matrix5d added_mass, damping;      ///< 3D, travel axes, about the origin (damping without the roll addition)
+  double added_roll_damping = 0;
+};
+
+/// Rotate a 5-vector (sway, heave, roll, pitch, yaw) from the travel frame to the hull frame,
+/// v_hull = R(beta) v_travel for (surge, sway) and (roll, pitch), surge taken as zero
+/// (docs/theory.md section 1).
+/// @param[in] v_travel sway, heave, roll, pitch, yaw in travel axes
+/// @param[in] beta_rad drift angle
+/// @param[in] surge_travel the travel-frame surge of the same point (the rigid surge DOF is not
+///            solved; for a point off the origin the rotations still move it along x)
+Vector5cd travel_to_hull(const Vector5cd& v_travel, double beta_rad, Complex surge_travel = 0.0);
+
+/// 6x6 T = blockdiag(R(-beta), R(-beta)): hull components -> travel components.
+Matrix6d hull_to_travel_6dof(double beta_rad);
+
+/// A 5x5 matrix of the travel frame (e.g. added mass) in hull axes: embedded in 6x6 with zero
+/// surge row and column, T^T A T, surge dropped again.
+Matrix5d travel_to_hull_matrix(const Matrix5d& a_travel, double beta_rad);
+
+/// Waterplane and volume data about (0, 0, waterline) from mesh hydrostatics (which are in the
+/// design frame, z from the baseline).
+HydrostaticData hydrostatic_data(const Hydrostatics& h, double rho_kg_m3, double g_m_s2);
+
+/// Mass properties of the same body in axes turned by psi about z (travel = hull turned by
+/// +beta: psi = -beta): centre of gravity rotated as a vector, inertia as a tensor.
+MassProperties rotate_mass_about_z(const MassProperties& m, double psi_rad);
+
+/// Encounter frequency from hull-frame quantities: ship velocity (u, v) in hull axes (v to
+/// port) and wave direction chi_hull relative to the hull x axis. Equals omega - k U cos(chi)
+/// with chi = chi_hull - beta (docs/theory.md).
+double encounter_frequency_hull(double omega, double k, double u, double v, double chi_hull);
+
+/// Solver for one drift angle, with the section solutions cached per encounter frequency, so
+/// that many speeds and headings at the same omega_e (e.g. all speeds in beam seas) solve each
+/// section once.
+class SeakeepingSolver {
+ public:
+  explicit SeakeepingSolver(SeakeepingProblem problem);
+  /// Solve one wave. @param[in] speed_m_s U @param[in] heading_deg chi @param[in] omega_rad_s omega
+  ConditionResult solve(double speed_m_s, double heading_deg, double omega_rad_s);
+  /// Solve every station at each of these encounter frequencies (those not yet cached) on
+  /// `threads` threads. Each (station, frequency) pair is an independent task written to its own
+  /// slot, so the results are bit-identical for any number of threads.
+  /// @param[in] omega_e_rad_s encounter frequencies (> 0)
+  /// @param[in] threads worker threads (>= 1)
+  void precompute(const std::vector<double>& omega_e_rad_s, int threads);
+  /// 3D added mass and damping (travel axes) at an encounter frequency and speed.
+  StripCoefficients coefficients(double omega_e_rad_s, double speed_m_s);
+  /// Section solves so far (stations x distinct omega_e).
+  long section_solves() const { return section_solves_; }
+  const std::vector<StripStation>& stations() const { return stations_; }
+  const Matrix5d& mass_matrix() const { return mass_; }
+  const Matrix5d& restoring_matrix() const { return restoring_; }
+  /// Stations whose submerged pieces were left out (the solver takes waterline-piercing pieces).
+  int skipped_submerged_pieces() const { return skipped_submerged_; }
+
+ private:
+  const std::vector<RadiationSolution>& sections_at(double omega_e);
+  SeakeepingProblem p_;
+  std::vector<StripStation> stations_;
+  Matrix5d mass_, restoring_;
+  std::map<double, std::vector<RadiationSolution>> cache_;
+  long section_solves_ = 0;
+  int skipped_submerged_ = 0;
+};
+
+/// Smallest encounter frequency solved; below it the wave is skipped with a note (following
+/// seas at the speed where the wave keeps pace with the ship).
+inline constexpr double kMinEncounterFrequency = 0.05;  // rad/s
+
+}  // namespace driftstrip

@@ -1,0 +1,30 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file section_panels.h
+/// From the cut contours of the offset table to the panel contours the section solver takes.
+/// A mesh cut gives many short, irregular segments (one per triangle crossed); the BEM wants a
+/// chosen number of panels spread along the contour.
+#include "geometry/offset_table.h"
+#include "solver/section_bem.h"
+
+namespace driftstrip {
+
+/// Resample one wetted piece to n panels, uniformly in arc length, keeping both waterline ends
+/// exactly on z = 0 and every corner whose turning angle exceeds `corner_deg` (a chine, a flat
+/// bottom's edge), so that the area is kept.
+/// @param[in] piece contour from the starboard to the port waterline
+/// @param[in] panels n >= 4 (about: each stretch between corners gets its rounded share, so that
+///            mirror-image stretches get the same number)
+/// @param[in] corner_deg corners sharper than this are kept as panel ends
+/// @return about n + 1 points
+SectionContour panel_contour(const SectionPiece& piece, int panels, double corner_deg = 30.0);
+
+/// All waterline-piercing pieces of a station, the panels shared out by perimeter (at least 8
+/// per piece). Fully submerged pieces are not supported by the solver yet: they are skipped and
+/// counted in `skipped_submerged`.
+/// @param[in] station offset-table station
+/// @param[in] panels total panels for the station
+/// @param[out] skipped_submerged number of submerged pieces left out (may be null)
+SectionGeometry station_geometry(const Station& station, int panels, int* skipped_submerged = nullptr);
+
+}  // namespace driftstrip

@@ -1,0 +1,113 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The Alternative Strip Method end to end on SR108 (issue: lateral drift end to end).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "apps/solve_setup.h"
+#include "geometry/hydrostatics.h"
+#include "geometry/mesh_io.h"
+
+namespace driftstrip {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+struct Sr108 {
+  TriangleMesh mesh;
+  MassProperties mass;
+  double zw = 9.5;
+  app::ProblemOptions opt;
+  Sr108() {
+    mesh = load_mesh(std::string(DRIFTSTRIP_SOURCE_DIR) + "/meshes/sr108.stl").mesh;
+    const Hydrostatics h = compute_hydrostatics(mesh, zw);
+    // Mass data of ../shared/hulls/SOURCES.md (VERES input): KG 9.55 m, kxx 8.331 m, kyy = kzz 42 m.
+    mass.mass_kg = 1025 * h.volume_m3;
+    mass.cog_m = Eigen::Vector3d(h.center_of_buoyancy_m.x(), 0, 9.55 - zw);
+    mass.inertia_about_cog_kg_m2 = mass.mass_kg * Eigen::Vector3d(8.331 * 8.331, 42.0 * 42.0, 42.0 * 42.0).asDiagonal().toDenseMatrix();
+    opt.stations = 16;
+    opt.panels = 30;
+    opt.lpp_m = 175;
+  }
+  SeakeepingSolver solver(double beta_deg) const { return SeakeepingSolver(app::make_problem(mesh, zw, beta_deg, mass, opt)); }
+};
+
+const Sr108& sr108() {
+  static const Sr108 s;
+  return s;
+}
+
+double omega_of(double lambda_over_l) { return std::sqrt(9.81 * 2 * M_PI / (lambda_over_l * 175.0)); }
+
+TEST(Drift, ZeroDriftHeadSeasHasNoLateralMotionAndBothFramesAgree) {
+  SeakeepingSolver s = sr108().solver(0.0);
+  const double U = 0.2 * std::sqrt(9.81 * 175);
+  for (double r : {0.6, 1.0, 1.4, 2.0}) {
+    const ConditionResult c = s.solve(U, 180, omega_of(r));
+    ASSERT_TRUE(c.solved);
+    const double heave = std::abs(c.motion_travel(1));
+    for (int j : {0, 2, 4}) EXPECT_LT(std::abs(c.motion_travel(j)), 1e-9 * heave) << "mode " << j << " lambda/L " << r;
+    for (int j = 0; j < 5; ++j) EXPECT_EQ(c.motion_hull(j), c.motion_travel(j));
+  }
+}
+
+TEST(Drift, MirrorSymmetryBetaChiAgainstMinusBetaMinusChi) {
+  // theory-notes 4.5: RAO amplitudes at (beta, chi) equal those at (-beta, -chi); -90 written as 270.
+  const double U = 0.15 * std::sqrt(9.81 * 175);
+  for (double beta : {5.0, 10.0}) {
+    SeakeepingSolver a = sr108().solver(beta), b = sr108().solver(-beta);
+    for (double chi : {180.0, 90.0, 135.0})
+      for (double r : {0.5, 1.0, 1.8}) {
+        const ConditionResult ra = a.solve(U, chi, omega_of(r));
+        const ConditionResult rb = b.solve(U, std::fmod(360.0 - chi, 360.0), omega_of(r));
+        ASSERT_TRUE(ra.solved && rb.solved);
+        double scale = 0;
+        for (int j = 0; j < 5; ++j) scale = std::max(scale, std::abs(ra.motion_hull(j)));
+        for (int j = 0; j < 5; ++j) {
+          EXPECT_NEAR(std::abs(ra.motion_hull(j)), std::abs(rb.motion_hull(j)), 1e-9 * scale)
+              << "beta " << beta << " chi " << chi << " lambda/L " << r << " mode " << j;
+          EXPECT_NEAR(std::abs(ra.force_travel(j)), std::abs(rb.force_travel(j)), 1e-9 * ra.force_travel.norm());
+        }
+      }
+  }
+}
+
+TEST(Drift, HeadSeaLateralMotionsGrowWithDriftAndVanishAtZero) {
+  const double U = 0.15 * std::sqrt(9.81 * 175);
+  const double w = omega_of(1.2);
+  std::vector<Vector5cd> m;
+  for (double beta : {0.0, 1.0, 2.0, 4.0}) {
+    SeakeepingSolver s = sr108().solver(beta);
+    const ConditionResult c = s.solve(U, 180, w);
+    ASSERT_TRUE(c.solved);
+    Vector5cd nondim = c.motion_hull;  // translations per A, rotations per kA
+    for (int j = 2; j < 5; ++j) nondim(j) /= c.wave_number_1_m;
+    m.push_back(nondim);
+  }
+  const double heave = std::abs(m[0](1));
+  for (int j : {0, 2, 4}) {
+    EXPECT_LT(std::abs(m[0](j)), 1e-9 * heave) << "mode " << j;
+    // round-off at beta = 0 is ~1e-12; one degree of drift gives a response many orders above it
+    EXPECT_GT(std::abs(m[1](j)), 1e-4 * heave) << "mode " << j << ": drift must excite the lateral modes";
+    EXPECT_GT(std::abs(m[2](j)), std::abs(m[1](j))) << "mode " << j;
+    EXPECT_GT(std::abs(m[3](j)), std::abs(m[2](j))) << "mode " << j;
+    // first order in beta for small beta: doubling beta roughly doubles the response
+    EXPECT_NEAR(std::abs(m[2](j)) / std::abs(m[1](j)), 2.0, 0.3) << "mode " << j;
+  }
+}
+
+TEST(Drift, ThreadsGiveBitIdenticalResults) {
+  SeakeepingSolver a = sr108().solver(5.0), b = sr108().solver(5.0);
+  std::vector<double> we;
+  const double U = 0.275 * std::sqrt(9.81 * 175);
+  for (double r : {0.5, 1.0, 1.5}) we.push_back(make_wave_condition(omega_of(r), U, M_PI, 9.81).omega_e_rad_s);
+  a.precompute(we, 1);
+  b.precompute(we, 2);
+  for (double r : {0.5, 1.0, 1.5}) {
+    const ConditionResult ra = a.solve(U, 180, omega_of(r)), rb = b.solve(U, 180, omega_of(r));
+    for (int j = 0; j < 5; ++j) EXPECT_EQ(ra.motion_travel(j), rb.motion_travel(j));
+  }
+}
+
+}  // namespace
+}  // namespace driftstrip
