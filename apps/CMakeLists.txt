@@ -7,6 +7,7 @@ target_link_libraries(driftstrip_case PUBLIC geometry_core tomlplusplus::tomlplu
 
 add_library(driftstrip_app STATIC
   cli_common.cpp
+  interrupt.cpp
   cmd_mesh.cpp
   cmd_offsets.cpp
   cmd_section.cpp

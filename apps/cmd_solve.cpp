@@ -14,6 +14,7 @@
 #include "apps/case_file.h"
 #include "apps/cli_common.h"
 #include "apps/commands.h"
+#include "apps/interrupt.h"
 #include "apps/progress.h"
 #include "apps/solve_setup.h"
 #include "geometry/atomic_file.h"
@@ -202,13 +203,16 @@ int run_solve(const SolveArgs& a) {
         for (double chi : c.heading_deg)
           for (double w : omegas)
             we.push_back(make_wave_condition(w, speed, chi * M_PI / 180.0, c.g_m_s2).omega_e_rad_s);
+      check_interrupt();
       solver.precompute(we, threads);
+      check_interrupt();
     }
     std::set<std::pair<double, double>> coef_done;
     for (double speed : speeds)
       for (double chi : c.heading_deg) {
         auto& list = results[{beta_deg, chi, speed}];
         for (double w : omegas) {
+          check_interrupt();
           ConditionResult r = solver.solve(speed, chi, w);
           progress.update(++done);
           if (!r.solved) {

@@ -7,6 +7,7 @@
 
 #include "apps/cli_common.h"
 #include "apps/commands.h"
+#include "apps/interrupt.h"
 
 int main(int argc, char** argv) {
   using namespace driftstrip::app;
@@ -19,11 +20,15 @@ int main(int argc, char** argv) {
   add_offset_commands(app, exit_code);
   add_section_command(app, exit_code);
   add_solve_command(app, exit_code);
+  install_interrupt_handlers();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int rc = app.exit(e);
     return rc == 0 ? 0 : kExitInput;
+  } catch (const Interrupted&) {
+    fmt::print(stderr, "interrupted: no output was left behind\n");
+    return 130;
   } catch (const driftstrip::InputError& e) {
     fmt::print(stderr, "error: {}\n", e.what());
     return kExitInput;

@@ -2,3 +2,7 @@
 add_executable(bench_geometry geometry_bench.cpp)
 target_link_libraries(bench_geometry PRIVATE geometry_core geometry_io geometry_cgal benchmark::benchmark)
 target_compile_definitions(bench_geometry PRIVATE DRIFTSTRIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(bench_solver solver_bench.cpp)
+target_link_libraries(bench_solver PRIVATE driftstrip_app benchmark::benchmark)
+target_compile_definitions(bench_solver PRIVATE DRIFTSTRIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -266,9 +266,22 @@ TriangleMesh loft(const SectionOffsets& offsets, const LoftOptions& opt) {
     xs.push_back(s.x_m);
     res.push_back(resample(s.points, P));
   }
+  // Interpolated stations per interval; bounded, so that absurd coordinates cannot ask for
+  // billions of stations (found by fuzzing, tests/fuzz/corpus/mgf).
+  constexpr double kMaxStations = 100000;
+  double total = 0;
+  std::vector<int> subs(xs.size(), 1);
+  for (std::size_t k = 0; k + 1 < xs.size(); ++k) {
+    const double d = std::ceil((xs[k + 1] - xs[k]) / opt.max_station_spacing_m);
+    total += d;
+    if (!(total <= kMaxStations))
+      throw InputError(offsets.name + ": lofting at " + std::to_string(opt.max_station_spacing_m) +
+                       " m spacing would need more than 100000 stations: check the section x values (metres?) or give a larger --spacing");
+    subs[k] = std::max(1, static_cast<int>(d));
+  }
   std::vector<HalfSection> out;
   for (std::size_t k = 0; k < xs.size(); ++k) {
-    const int sub = k + 1 < xs.size() ? std::max(1, int(std::ceil((xs[k + 1] - xs[k]) / opt.max_station_spacing_m))) : 1;
+    const int sub = subs[k];
     for (int i = 0; i < sub; ++i) {
       if (k + 1 == xs.size() && i > 0) break;
       const double xq = k + 1 < xs.size() ? xs[k] + (xs[k + 1] - xs[k]) * i / sub : xs[k];

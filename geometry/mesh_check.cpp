@@ -104,6 +104,18 @@ MeshReport check_mesh(TriangleMesh& mesh, const MeshCheckOptions& opt) {
     r.warnings.push_back(s.str());
   }
 
+  // Frame hints: a hull is longer than it is wide or tall, and (in metres) shorter than a kilometre.
+  {
+    const Eigen::Vector3d ext = r.bounding_box[1] - r.bounding_box[0];
+    if (ext.z() > ext.x() && ext.z() > ext.y())
+      r.warnings.push_back("the mesh is taller (z) than it is long: if the file has y up, give --up y");
+    else if (ext.y() > ext.x())
+      r.warnings.push_back("the mesh is wider (y) than it is long (x): x must run along the ship; check the export axes");
+    if (ext.maxCoeff() > 1000.0)
+      r.warnings.push_back("the mesh is " + std::to_string(ext.maxCoeff()) +
+                           " units long: if that is millimetres, give --units mm (driftstrip works in metres)");
+  }
+
   // Orientation from the signed volume (valid for a closed hull or one open at the top).
   r.signed_volume_m3 = signed_volume(mesh);
   if (r.inconsistent_edges == 0 && r.non_manifold_edges == 0 && r.signed_volume_m3 < 0) {

@@ -88,6 +88,8 @@ SeakeepingSolver::SeakeepingSolver(SeakeepingProblem problem) : p_(std::move(pro
 const std::vector<RadiationSolution>& SeakeepingSolver::sections_at(double omega_e) {
   auto it = cache_.find(omega_e);
   if (it != cache_.end()) return it->second;
+  if (grid_.size() >= 4 && omega_e >= grid_.front() && omega_e <= grid_.back())
+    return cache_.emplace(omega_e, interpolate(omega_e)).first->second;
   auto sol = solve_stations(stations_, omega_e, p_.bem);
   section_solves_ += static_cast<long>(stations_.size());
   return cache_.emplace(omega_e, std::move(sol)).first->second;
@@ -96,7 +98,25 @@ const std::vector<RadiationSolution>& SeakeepingSolver::sections_at(double omega
 void SeakeepingSolver::precompute(const std::vector<double>& omegas, int threads) {
   std::vector<double> todo;
   for (double w : omegas)
-    if (w >= kMinEncounterFrequency && !cache_.count(w) && std::find(todo.begin(), todo.end(), w) == todo.end()) todo.push_back(w);
+    if (w >= kMinEncounterFrequency && !cache_.count(w)) todo.push_back(w);
+  std::sort(todo.begin(), todo.end());
+  todo.erase(std::unique(todo.begin(), todo.end()), todo.end());
+  if (todo.empty()) return;
+  if (p_.frequency_grid >= 4 && static_cast<int>(todo.size()) > p_.frequency_grid) {
+    // A uniform grid over the requested range; interpolation needs the grid to cover it.
+    const double lo = todo.front(), hi = todo.back();
+    grid_.clear();
+    for (int i = 0; i < p_.frequency_grid; ++i) grid_.push_back(lo + (hi - lo) * i / (p_.frequency_grid - 1));
+    solve_into_cache(grid_, threads);
+    return;
+  }
+  solve_into_cache(todo, threads);
+}
+
+void SeakeepingSolver::solve_into_cache(const std::vector<double>& omegas, int threads) {
+  std::vector<double> todo;
+  for (double w : omegas)
+    if (!cache_.count(w)) todo.push_back(w);
   if (todo.empty()) return;
   const std::size_t ns = stations_.size();
   std::vector<std::vector<RadiationSolution>> out(todo.size(), std::vector<RadiationSolution>(ns));
@@ -123,6 +143,49 @@ void SeakeepingSolver::precompute(const std::vector<double>& omegas, int threads
     section_solves_ += static_cast<long>(ns);
     cache_.emplace(todo[f], std::move(out[f]));
   }
+}
+
+std::vector<RadiationSolution> SeakeepingSolver::interpolate(double w) const {
+  // 4-point Lagrange interpolation in omega on the uniform grid (3rd order; the grid spans every
+  // requested frequency). The potentials are interpolated and a, b recomputed from them at w
+  // exactly as the BEM does (a = rho Re T, b = -rho w Im T, T_kj = -sum psi_j n_k ds in the
+  // API's e^{+i omega t} convention), so that coefficients and potentials stay consistent.
+  const int n = static_cast<int>(grid_.size());
+  const double h = (grid_.back() - grid_.front()) / (n - 1);
+  int i0 = static_cast<int>(std::floor((w - grid_.front()) / h)) - 1;
+  i0 = std::clamp(i0, 0, n - 4);
+  double wt[4];
+  for (int a = 0; a < 4; ++a) {
+    wt[a] = 1.0;
+    for (int b = 0; b < 4; ++b)
+      if (b != a) wt[a] *= (w - grid_[i0 + b]) / (grid_[i0 + a] - grid_[i0 + b]);
+  }
+  std::vector<RadiationSolution> out;
+  for (std::size_t k = 0; k < stations_.size(); ++k) {
+    const RadiationSolution& ref = cache_.at(grid_[i0])[k];
+    RadiationSolution r = ref;
+    r.omega_rad_s = w;
+    r.wave_number_1_m = w * w / p_.bem.g_m_s2;
+    r.potential.setZero();
+    r.kochin_plus.setZero();
+    r.kochin_minus.setZero();
+    for (int a = 0; a < 4; ++a) {
+      const RadiationSolution& g = cache_.at(grid_[i0 + a])[k];
+      r.potential += wt[a] * g.potential;
+      r.kochin_plus += wt[a] * g.kochin_plus;
+      r.kochin_minus += wt[a] * g.kochin_minus;
+    }
+    Eigen::Matrix3cd T = Eigen::Matrix3cd::Zero();
+    for (std::size_t p = 0; p < r.panels.size(); ++p)
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) T(i, j) -= r.potential(static_cast<Eigen::Index>(p), j) * r.normal_velocity(static_cast<Eigen::Index>(p), i) * r.panels[p].length;
+    r.added_mass = p_.bem.rho_kg_m3 * T.real();
+    r.damping = -p_.bem.rho_kg_m3 * w * T.imag();
+    r.wave_amplitude_plus = r.wave_number_1_m * r.kochin_plus.cwiseAbs();
+    r.wave_amplitude_minus = r.wave_number_1_m * r.kochin_minus.cwiseAbs();
+    out.push_back(std::move(r));
+  }
+  return out;
 }
 
 StripCoefficients SeakeepingSolver::coefficients(double omega_e, double speed) {

@@ -27,6 +27,9 @@ struct SeakeepingProblem {
   double roll_critical_fraction = 0.05;
   double lpp_m = 0;                  ///< for lambda/L
   bool transom_terms = true;
+  /// Section solutions on a grid of this many encounter frequencies, interpolated between them,
+  /// when a precompute asks for more distinct frequencies than that (0: always solve directly).
+  int frequency_grid = 40;
 };
 
 /// Results for one wave.
@@ -81,7 +84,9 @@ class SeakeepingSolver {
   /// Solve one wave. @param[in] speed_m_s U @param[in] heading_deg chi @param[in] omega_rad_s omega
   ConditionResult solve(double speed_m_s, double heading_deg, double omega_rad_s);
   /// Solve every station at each of these encounter frequencies (those not yet cached) on
-  /// `threads` threads. Each (station, frequency) pair is an independent task written to its own
+  /// `threads` threads. With more distinct frequencies than problem.frequency_grid, the sections
+  /// are solved on a uniform grid of that many frequencies spanning them, and later requests are
+  /// interpolated from it (docs/theory.md section 2). Each (station, frequency) pair is an independent task written to its own
   /// slot, so the results are bit-identical for any number of threads.
   /// @param[in] omega_e_rad_s encounter frequencies (> 0)
   /// @param[in] threads worker threads (>= 1)
@@ -98,6 +103,11 @@ class SeakeepingSolver {
 
  private:
   const std::vector<RadiationSolution>& sections_at(double omega_e);
+  /// Solve all stations at each frequency (threads as in precompute) into the cache.
+  void solve_into_cache(const std::vector<double>& omegas, int threads);
+  /// Interpolated solutions at omega_e from the frequency grid (4-point Lagrange in omega).
+  std::vector<RadiationSolution> interpolate(double omega_e) const;
+  std::vector<double> grid_;                           ///< sorted grid frequencies (empty: no grid)
   SeakeepingProblem p_;
   std::vector<StripStation> stations_;
   Matrix5d mass_, restoring_;

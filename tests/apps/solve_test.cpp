@@ -29,7 +29,11 @@ struct Sr108 {
     opt.panels = 30;
     opt.lpp_m = 175;
   }
-  SeakeepingSolver solver(double beta_deg) const { return SeakeepingSolver(app::make_problem(mesh, zw, beta_deg, mass, opt)); }
+  SeakeepingSolver solver(double beta_deg, int frequency_grid = 40) const {
+    SeakeepingProblem p = app::make_problem(mesh, zw, beta_deg, mass, opt);
+    p.frequency_grid = frequency_grid;
+    return SeakeepingSolver(std::move(p));
+  }
 };
 
 const Sr108& sr108() {
@@ -107,6 +111,29 @@ TEST(Drift, ThreadsGiveBitIdenticalResults) {
     const ConditionResult ra = a.solve(U, 180, omega_of(r)), rb = b.solve(U, 180, omega_of(r));
     for (int j = 0; j < 5; ++j) EXPECT_EQ(ra.motion_travel(j), rb.motion_travel(j));
   }
+}
+
+TEST(Drift, FrequencyGridInterpolationMatchesDirectSolves) {
+  // Sections solved on a 40-point grid of encounter frequencies and interpolated must give the
+  // motions of direct solves: measured 1.7e-5 of the largest nondimensional response (4-point
+  // Lagrange, grid spacing about 0.04 rad/s here).
+  const double U = 0.275 * std::sqrt(9.81 * 175);
+  SeakeepingSolver direct = sr108().solver(10.0, 0), grid = sr108().solver(10.0, 40);
+  std::vector<double> ratios, we;
+  for (int i = 0; i < 28; ++i) ratios.push_back(0.3 + 0.1 * i);
+  for (double chi : {180.0, 90.0})
+    for (double r : ratios) we.push_back(make_wave_condition(omega_of(r), U, chi * kDeg, 9.81).omega_e_rad_s);
+  grid.precompute(we, 2);
+  EXPECT_EQ(grid.section_solves(), 40L * static_cast<long>(grid.stations().size()));
+  for (double chi : {180.0, 90.0})
+    for (double r : {0.45, 1.15, 2.05}) {
+      const ConditionResult a = direct.solve(U, chi, omega_of(r)), b = grid.solve(U, chi, omega_of(r));
+      ASSERT_TRUE(a.solved && b.solved);
+      Vector5cd na = a.motion_hull, nb = b.motion_hull;
+      for (int j = 2; j < 5; ++j) na(j) /= a.wave_number_1_m, nb(j) /= b.wave_number_1_m;
+      const double scale = na.cwiseAbs().maxCoeff();
+      for (int j = 0; j < 5; ++j) EXPECT_NEAR(std::abs(nb(j)), std::abs(na(j)), 1e-4 * scale) << "chi " << chi << " lambda/L " << r << " mode " << j;
+    }
 }
 
 }  // namespace

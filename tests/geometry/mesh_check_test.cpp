@@ -71,6 +71,23 @@ TEST(MeshCheck, DefectsAreNamed) {
   EXPECT_FALSE(r.errors.empty());
 }
 
+TEST(MeshCheck, FrameHints) {
+  // a hull in millimetres, and one with y up, given without the options
+  TriangleMesh mm = testing::box_mesh(4000, 1000, 800);
+  auto has = [](const MeshReport& r, const std::string& what) {
+    for (const auto& w : r.warnings)
+      if (w.find(what) != std::string::npos) return true;
+    return false;
+  };
+  EXPECT_TRUE(has(check_mesh(mm), "--units mm"));
+  TriangleMesh tall = testing::box_mesh(1, 1, 4);
+  EXPECT_TRUE(has(check_mesh(tall), "--up y"));
+  TriangleMesh ok = testing::box_mesh(4, 1, 2);
+  EXPECT_TRUE(check_mesh(ok).warnings.empty());
+  TriangleMesh wide = testing::box_mesh(1, 4, 1);
+  EXPECT_TRUE(has(check_mesh(wide), "wider"));
+}
+
 TEST(MeshCheck, NanAndEmpty) {
   TriangleMesh m = testing::box_mesh(4, 2, 1);
   m.vertices[0].x() = NAN;

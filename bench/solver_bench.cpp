@@ -1,0 +1,109 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Section BEM and the strip-theory solve (issues: section hydrodynamics, motions, drift end to end).
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+#include "apps/solve_setup.h"
+#include "geometry/hydrostatics.h"
+#include "geometry/mesh_io.h"
+#include "solver/section_bem.h"
+#include "solver/section_panels.h"
+
+namespace {
+using namespace driftstrip;
+
+/// An SR108 station near midship at 10 degrees of drift, with n panels.
+SectionGeometry sr108_station(int panels) {
+  static const TriangleMesh mesh = load_mesh(std::string(DRIFTSTRIP_SOURCE_DIR) + "/meshes/sr108.stl").mesh;
+  SlicingOptions o;
+  o.drift_deg = 10;
+  o.waterline_z_m = 9.5;
+  o.stations = 24;
+  static const OffsetTable t = slice_hull(mesh, o);
+  return station_geometry(t.stations[12], panels);
+}
+
+/// One section at one frequency: three radiation modes plus diffraction (both beam directions
+/// share the factorisation).
+void BM_SectionSolve(benchmark::State& state) {
+  const SectionGeometry g = sr108_station(static_cast<int>(state.range(0)));
+  BemOptions opt;
+  int n = 0;
+  for (const auto& p : g.pieces) n += static_cast<int>(p.points.size()) - 1;
+  for (auto _ : state) benchmark::DoNotOptimize(solve_section(g, 0.8, opt).radiation.added_mass(1, 1));
+  state.counters["panels"] = n;
+}
+BENCHMARK(BM_SectionSolve)->Arg(40)->Arg(80)->Unit(benchmark::kMicrosecond);
+
+void BM_SectionRadiationOnly(benchmark::State& state) {
+  const SectionGeometry g = sr108_station(static_cast<int>(state.range(0)));
+  BemOptions opt;
+  for (auto _ : state) benchmark::DoNotOptimize(solve_radiation(g, 0.8, opt).added_mass(1, 1));
+}
+BENCHMARK(BM_SectionRadiationOnly)->Arg(40)->Arg(80)->Unit(benchmark::kMicrosecond);
+
+struct Sr108Case {
+  TriangleMesh mesh;
+  MassProperties mass;
+  Sr108Case() {
+    mesh = load_mesh(std::string(DRIFTSTRIP_SOURCE_DIR) + "/meshes/sr108.stl").mesh;
+    const Hydrostatics h = compute_hydrostatics(mesh, 9.5);
+    mass.mass_kg = 1025 * h.volume_m3;
+    mass.cog_m = Eigen::Vector3d(h.center_of_buoyancy_m.x(), 0, 9.55 - 9.5);
+    mass.inertia_about_cog_kg_m2 = mass.mass_kg * Eigen::Vector3d(8.331 * 8.331, 42.0 * 42.0, 42.0 * 42.0).asDiagonal().toDenseMatrix();
+  }
+};
+
+double omega_of(double r) { return std::sqrt(9.81 * 2 * M_PI / (r * 175.0)); }
+
+/// Issue "motions": SR108, 24 stations, 31 wave lengths, 5 headings, one speed, one core,
+/// slicing and set-up included.
+void BM_Sr108_24st_31wl_5head_1speed(benchmark::State& state) {
+  static const Sr108Case c;
+  app::ProblemOptions po;
+  po.lpp_m = 175;
+  const double U = 0.275 * std::sqrt(9.81 * 175);
+  for (auto _ : state) {
+    SeakeepingSolver s(app::make_problem(c.mesh, 9.5, 0.0, c.mass, po));
+    std::vector<double> we;
+    for (double chi : {180.0, 150.0, 120.0, 90.0, 60.0})
+      for (int i = 0; i < 31; ++i) we.push_back(make_wave_condition(omega_of(0.3 + 0.09 * i), U, chi * M_PI / 180, 9.81).omega_e_rad_s);
+    s.precompute(we, 1);
+    double sum = 0;
+    for (double chi : {180.0, 150.0, 120.0, 90.0, 60.0})
+      for (int i = 0; i < 31; ++i) sum += std::abs(s.solve(U, chi, omega_of(0.3 + 0.09 * i)).motion_travel(1));
+    benchmark::DoNotOptimize(sum);
+    state.counters["section_solves"] = s.section_solves();
+  }
+}
+BENCHMARK(BM_Sr108_24st_31wl_5head_1speed)->Unit(benchmark::kMillisecond);
+
+/// Issue "drift end to end": the whole example (3 drift angles x 2 headings x 2 speeds x 28 wave
+/// lengths) on one core, without the output files.
+void BM_Sr108DriftExample(benchmark::State& state) {
+  static const Sr108Case c;
+  app::ProblemOptions po;
+  po.lpp_m = 175;
+  for (auto _ : state) {
+    long solves = 0;
+    for (double beta : {0.0, 5.0, 10.0}) {
+      SeakeepingSolver s(app::make_problem(c.mesh, 9.5, beta, c.mass, po));
+      std::vector<double> we;
+      for (double fn : {0.15, 0.275})
+        for (double chi : {180.0, 90.0})
+          for (int i = 0; i < 28; ++i)
+            we.push_back(make_wave_condition(omega_of(0.3 + 0.1 * i), fn * std::sqrt(9.81 * 175), chi * M_PI / 180, 9.81).omega_e_rad_s);
+      s.precompute(we, 1);
+      for (double fn : {0.15, 0.275})
+        for (double chi : {180.0, 90.0})
+          for (int i = 0; i < 28; ++i) benchmark::DoNotOptimize(s.solve(fn * std::sqrt(9.81 * 175), chi, omega_of(0.3 + 0.1 * i)).solved);
+      solves += s.section_solves();
+    }
+    state.counters["section_solves"] = solves;
+  }
+}
+BENCHMARK(BM_Sr108DriftExample)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+BENCHMARK_MAIN();
