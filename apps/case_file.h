@@ -30,7 +30,7 @@ struct SolveCase {
   double rho_kg_m3 = 1025.0, g_m_s2 = 9.81;
   // [sections]
   int stations = 24;
-  int panels = 40;
+  int panels = 60;
   std::string spacing = "uniform";
   bool irregular_frequency_removal = true;
   // [damping]

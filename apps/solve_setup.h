@@ -10,7 +10,7 @@ namespace driftstrip::app {
 
 struct ProblemOptions {
   int stations = 24;
-  int panels = 40;
+  int panels = 60;
   StationSpacing spacing = StationSpacing::Uniform;
   double rho_kg_m3 = 1025, g_m_s2 = 9.81;
   bool irregular_frequency_removal = true;

@@ -3,6 +3,7 @@
 #include "solver/green2d.h"
 
 #include "solver/complex_expint.h"
+#include "solver/detail/expint_series.h"
 
 #include <algorithm>
 #include <cmath>
@@ -59,8 +60,8 @@ inline WaveNode make_wave_node(double V, double X, cd exp_mZ, cd log_mZ) {
     w.Z_log_mZ = 0.0;
     return w;
   }
-  w.H = exp_e1_plus_log(cd(-V, X), exp_mZ, log_mZ);
-  w.Z_log_mZ = w.Z * log_mZ;
+  w.H = detail::exp_e1_plus_log(cd(-V, X), exp_mZ, log_mZ);
+  w.Z_log_mZ = cd(V * log_mZ.real() + X * log_mZ.imag(), V * log_mZ.imag() - X * log_mZ.real());  // (V - iX) log
   return w;
 }
 
@@ -79,19 +80,64 @@ inline WaveNode make_wave_node(double V, double X, cd exp_mZ, cd log_mZ) {
 /// @param[in,out] acc  accumulated integrals.
 inline void regular_piece(const WaveNode& A, const WaveNode& B, const Eigen::Vector2d& t, const Eigen::Vector2d& n,
                           double sx, double len, double K, double c_len, PanelIntegral& acc) {
+  // Real arithmetic written out (std::complex products carry a NaN-recovery branch; this is the inner loop).
   // 1/c = conj(c)/K^2, |c| = K.
-  const cd inv_c = cd(-t.y(), -sx * t.x()) * (1.0 / K);
-  const cd dH = B.H - A.H;
-  const cd dZL = B.Z_log_mZ - A.Z_log_mZ;
-  const cd dE = B.exp_mZ - A.exp_mZ;
-  const cd dE_c = dE * inv_c;
-  acc.g += -2.0 * ((dZL - dH) * inv_c).real() + len * c_len + cd(-2.0 * kPi * dE_c.imag(), 2.0 * kPi * dE_c.real());
-  const cd wn(n.y(), -sx * n.x());  // n_z - i s_x n_y
-  const cd e_coef(sx * n.x(), n.y()); // s_x n_y + i n_z
-  acc.dg_dn += 2.0 * K * (wn * dH * inv_c).real() + (2.0 * kPi * K) * e_coef * dE_c;
+  const double cr = -t.y() / K, ci = -sx * t.x() / K;
+  const double hr = B.H.real() - A.H.real(), hi = B.H.imag() - A.H.imag();                      // dH
+  const double ur = B.Z_log_mZ.real() - A.Z_log_mZ.real() - hr;                                   // dZL - dH
+  const double ui = B.Z_log_mZ.imag() - A.Z_log_mZ.imag() - hi;
+  const double er = B.exp_mZ.real() - A.exp_mZ.real(), ei = B.exp_mZ.imag() - A.exp_mZ.imag();  // dE
+  const double dr = er * cr - ei * ci, di = er * ci + ei * cr;                                    // dE / c
+  const double two_pi = 2.0 * kPi;
+  acc.g += cd(-2.0 * (ur * cr - ui * ci) + len * c_len - two_pi * di, two_pi * dr);
+  const double pr = hr * cr - hi * ci, pi = hr * ci + hi * cr;  // dH / c
+  const double ny = sx * n.x(), nz = n.y();                      // s_x n_y, n_z
+  acc.dg_dn += cd(2.0 * K * (nz * pr + ny * pi) + two_pi * K * (ny * dr - nz * di), two_pi * K * (ny * di + nz * dr));
+}
+
+/// Cephes atan(x) for |x| <= 1 after the reduction of atan.c (Moshier 1989): x > tan(pi/8) is mapped by
+/// atan(x) = pi/4 + atan((x-1)/(x+1)); then atan(x) = x + x z P(z)/Q(z), z = x^2.
+/// @param[in] x  argument, 0 <= x <= 1.
+/// @return atan(x).
+inline double atan_unit(double x) {
+  constexpr double P0 = -8.750608600031904122785E-1, P1 = -1.615753718733365076637E1,
+                   P2 = -7.500855792314704667340E1, P3 = -1.228866684490136173410E2,
+                   P4 = -6.485021904942025371773E1;
+  constexpr double Q0 = 2.485846490142306297962E1, Q1 = 1.650270098316988542046E2,
+                   Q2 = 4.328810604912902668951E2, Q3 = 4.853903996359136964868E2,
+                   Q4 = 1.945506571482613964425E2;
+  constexpr double kTanPi8 = 0.41421356237309504880, kMoreBits = 6.123233995736765886130E-17;
+  double y = 0.0, extra = 0.0;
+  if (x > kTanPi8) {
+    y = 0.25 * kPi;
+    extra = 0.5 * kMoreBits;
+    x = (x - 1.0) / (x + 1.0);
+  }
+  const double z = x * x;
+  const double p = (((P0 * z + P1) * z + P2) * z + P3) * z + P4;
+  const double q = ((((z + Q0) * z + Q1) * z + Q2) * z + Q3) * z + Q4;
+  return y + (x + (x * z * p / q + extra));
+}
+
+/// Inline body of detail::fast_atan2 (used in the panel loop).
+inline double atan2_cephes(double y, double x) {
+  const double ay = std::abs(y), ax = std::abs(x);
+  if (ax == 0.0 && ay == 0.0) return std::signbit(x) ? std::copysign(kPi, y) : std::copysign(0.0, y);
+  double a;
+  if (ay <= ax) {
+    a = atan_unit(ay / ax);  // in [0, pi/4]
+  } else {
+    a = 0.5 * kPi - atan_unit(ax / ay);  // in (pi/4, pi/2]
+  }
+  if (std::signbit(x)) a = kPi - a;
+  return std::signbit(y) ? -a : a;
 }
 
 }  // namespace
+
+namespace detail {
+double fast_atan2(double y, double x) { return atan2_cephes(y, x); }
+}  // namespace detail
 
 WaveNode wave_node(double V, double X) {
   const double eV = std::exp(-V);
@@ -174,13 +220,15 @@ void PolylineGreenIntegrator::integrate(const Eigen::Vector2d& p, int self_panel
     const double r1sq = dy * dy + dz1 * dz1, r3sq = dy * dy + dz3 * dz3;
     nt.log_r1_sq = log_sq(r1sq);
     nt.log_r3_sq = log_sq(r3sq);
-    nt.phi1 = std::atan2(-dz1, -dy);  // polar angle of q - p
+    nt.phi1 = atan2_cephes(-dz1, -dy);  // polar angle of q - p
     // arg(-Z) = atan2(X, -V) = atan2(|y - xi|, z + zeta) in [pi/2, pi]; the polar angle of q' - p,
     // atan2(-(z+zeta), xi - y) in [0, pi], follows from it without a second atan2.
-    const double arg_mZ = std::atan2(std::abs(dy), dz3);
+    const double arg_mZ = atan2_cephes(std::abs(dy), dz3);
     nt.phi3 = dy <= 0.0 ? arg_mZ - kHalfPi : 3.0 * kHalfPi - arg_mZ;
     const double V = -K_ * dz3, X = K_ * std::abs(dy);
-    const cd exp_mZ = dy >= 0.0 ? fld_plus * src_plus_[k] : fld_minus * src_minus_[k];
+    const cd& f = dy >= 0.0 ? fld_plus : fld_minus;
+    const cd& sq = dy >= 0.0 ? src_plus_[k] : src_minus_[k];
+    const cd exp_mZ(f.real() * sq.real() - f.imag() * sq.imag(), f.real() * sq.imag() + f.imag() * sq.real());
     const cd log_mZ(log_K_ + 0.5 * nt.log_r3_sq, arg_mZ);  // |Z| = K r3
     nt.wave = make_wave_node(V, X, exp_mZ, log_mZ);
   }

@@ -133,4 +133,16 @@ class PolylineGreenIntegrator {
 PanelIntegral integrate_green_panel(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
                                     const Eigen::Vector2d& n, double K, bool p_is_midpoint);
 
+namespace detail {
+/// atan2(y, x) with the Cephes double-precision atan kernel (S. L. Moshier, Methods and Programs for
+/// Mathematical Functions, 1989: rational approximation after reduction to |t| <= tan(pi/8)), about 2x faster
+/// than glibc's correctly rounded atan2 and accurate to a few ulp; the panel integrals call it twice per
+/// (field point, node). Same quadrant and signed-zero conventions as std::atan2 for finite input
+/// (atan2(+0, x<0) = +pi, atan2(-0, x<0) = -pi, atan2(0, 0) = 0).
+/// @param[in] y  ordinate.
+/// @param[in] x  abscissa.
+/// @return the polar angle in [-pi, pi].
+double fast_atan2(double y, double x);
+}  // namespace detail
+
 }  // namespace driftstrip

@@ -20,7 +20,7 @@ namespace driftstrip {
 /// Everything fixed for one drift angle.
 struct SeakeepingProblem {
   OffsetTable table;                 ///< cut at drift_deg, travel frame
-  int panels = 40;                   ///< panels per station (shared out between pieces)
+  int panels = 60;                   ///< panels per station (shared out between pieces)
   BemOptions bem;                    ///< density, gravity, irregular-frequency removal
   MassProperties mass_travel;        ///< about the origin, travel axes
   HydrostaticData hydro_travel;      ///< waterplane and volume, travel axes

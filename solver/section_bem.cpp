@@ -6,6 +6,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
+#include <Eigen/QR>
 
 #include <algorithm>
 #include <cmath>
@@ -176,6 +177,69 @@ std::vector<PanelMoments> panel_moments(const std::vector<Panel>& panels, double
 /// Index into PanelMoments for wave direction s = +1 / -1.
 inline int moment_index(double s) { return s > 0.0 ? 0 : 1; }
 
+/// Solves G X = Y for Hermitian positive definite G by an unblocked Cholesky factorisation G = L L^H
+/// (Golub & Van Loan, Alg. 4.2.1), in place. For the small dense normal matrices here (N <= a few hundred)
+/// this is about twice as fast as Eigen's blocked complex LLT at -O2 without AVX; real arithmetic is written
+/// out on the interleaved (re, im) storage.
+/// @param[in,out] G  N x N, lower triangle used; overwritten by L (lower triangle).
+/// @param[in,out] X  N x r right-hand sides on input, solution on output.
+/// @throws std::runtime_error if G is not numerically positive definite.
+void cholesky_solve_in_place(Eigen::MatrixXcd& G, Eigen::MatrixXcd& X) {
+  const int n = static_cast<int>(G.rows());
+  // Row-major copy of the lower triangle so that the inner products run over contiguous memory.
+  std::vector<double> L(2 * static_cast<std::size_t>(n) * n, 0.0);
+  auto at = [&](int i, int k) -> double* { return &L[2 * (static_cast<std::size_t>(i) * n + k)]; };
+  for (int i = 0; i < n; ++i) {
+    for (int k = 0; k <= i; ++k) {
+      at(i, k)[0] = G(i, k).real();
+      at(i, k)[1] = G(i, k).imag();
+    }
+  }
+  std::vector<double> inv_diag(n);
+  for (int j = 0; j < n; ++j) {
+    const double* lj = at(j, 0);
+    double d = lj[2 * j];
+    for (int k = 0; k < j; ++k) d -= lj[2 * k] * lj[2 * k] + lj[2 * k + 1] * lj[2 * k + 1];
+    if (!(d > 0.0)) throw std::runtime_error("section_bem: normal matrix not positive definite");
+    const double ljj = std::sqrt(d);
+    inv_diag[j] = 1.0 / ljj;
+    at(j, j)[0] = ljj;
+    at(j, j)[1] = 0.0;
+    for (int i = j + 1; i < n; ++i) {
+      double* li = at(i, 0);
+      double sr = li[2 * j], si = li[2 * j + 1];
+      for (int k = 0; k < j; ++k) {  // s -= L_ik conj(L_jk)
+        const double ar = li[2 * k], ai = li[2 * k + 1], br = lj[2 * k], bi = lj[2 * k + 1];
+        sr -= ar * br + ai * bi;
+        si -= ai * br - ar * bi;
+      }
+      li[2 * j] = sr * inv_diag[j];
+      li[2 * j + 1] = si * inv_diag[j];
+    }
+  }
+  for (int c = 0; c < X.cols(); ++c) {
+    cd* x = X.col(c).data();
+    for (int i = 0; i < n; ++i) {  // L y = x
+      const double* li = at(i, 0);
+      double sr = x[i].real(), si = x[i].imag();
+      for (int k = 0; k < i; ++k) {
+        sr -= li[2 * k] * x[k].real() - li[2 * k + 1] * x[k].imag();
+        si -= li[2 * k] * x[k].imag() + li[2 * k + 1] * x[k].real();
+      }
+      x[i] = cd(sr * inv_diag[i], si * inv_diag[i]);
+    }
+    for (int i = n - 1; i >= 0; --i) {  // L^H x = y
+      double sr = x[i].real(), si = x[i].imag();
+      for (int k = i + 1; k < n; ++k) {  // s -= conj(L_ki) x_k
+        const double* lk = at(k, i);
+        sr -= lk[0] * x[k].real() + lk[1] * x[k].imag();
+        si -= lk[0] * x[k].imag() - lk[1] * x[k].real();
+      }
+      x[i] = cd(sr * inv_diag[i], si * inv_diag[i]);
+    }
+  }
+}
+
 /// Number of right-hand sides: 3 radiation modes, then diffraction towards +y and towards -y.
 constexpr int kRad = 3;
 
@@ -193,8 +257,8 @@ struct InternalSolution {
 /// Rows: N body collocation points (c = pi) then the lid points (c = 0); columns: panels.
 /// A_ij = c_i delta_ij + int_j dG/dn_q ds,  B = S V with S_ij = int_j G ds (both in closed form).
 /// With lid rows the (N+M) x N system is solved in the least-squares sense through the normal equations
-/// A^H A phi = A^H B (Cholesky; A is well conditioned once the lid rows are in, as in Kashiwagi's code),
-/// without them by LU.
+/// A^H A phi = A^H B (Cholesky; A is well conditioned once the lid rows are in, as in Kashiwagi's code;
+/// checked against ColPivHouseholderQR at an irregular frequency in the tests), without them by LU.
 /// @param[in] g           geometry.
 /// @param[in] omega       frequency.
 /// @param[in] opt         options.
@@ -222,8 +286,9 @@ InternalSolution solve_internal(const SectionGeometry& g, double omega, const Be
   const int M = static_cast<int>(d.lid.size());
   const int nrhs = kRad + static_cast<int>(directions.size());
 
-  // Normal velocities: radiation n_j at midpoints; diffraction -d(phi_0)/dn at midpoints with
-  // phi_0 = -i (g/omega) e^{Kz + i s K y} (theory-notes §2.5), so d(phi_0)/dn = K (n_z + i s n_y) phi_0.
+  // Normal velocities: radiation n_j at midpoints (exact panel averages: n is constant on a panel and n_4 is
+  // linear); diffraction -d(phi_0)/dn averaged exactly over each panel, with phi_0 = -i (g/omega)
+  // e^{Kz + i s K y} (theory-notes §2.5), so d(phi_0)/dn = K (n_z + i s n_y) phi_0.
   sol.moments = panel_moments(d.panels, K);
   sol.normal_velocity.resize(N, 3);
   Eigen::MatrixXcd Vn(N, nrhs);
@@ -243,7 +308,7 @@ InternalSolution solve_internal(const SectionGeometry& g, double omega, const Be
 
   // Influence coefficients, one field point (row) at a time; E1 is evaluated once per (row, node).
   Eigen::MatrixXcd A(N + M, N);
-  Eigen::MatrixXcd B(N + M, nrhs);
+  Eigen::MatrixXcd S(N + M, N);
   std::vector<PolylineGreenIntegrator> integ;
   integ.reserve(d.nodes.size());
   for (std::size_t pc = 0; pc < d.nodes.size(); ++pc) integ.emplace_back(K, d.nodes[pc], d.normals[pc]);
@@ -255,21 +320,22 @@ InternalSolution solve_internal(const SectionGeometry& g, double omega, const Be
       const int self = (i < N && i >= j0 && i < j0 + integ[pc].number_of_panels()) ? i - j0 : -1;
       integ[pc].integrate(p, self, row.data() + j0);
     }
-    for (int j = 0; j < N; ++j) A(i, j) = row[j].dg_dn;
-    if (i < N) A(i, i) += kPi;
-    for (int c = 0; c < nrhs; ++c) {
-      cd s = 0.0;
-      for (int j = 0; j < N; ++j) s += row[j].g * Vn(j, c);
-      B(i, c) = s;
+    for (int j = 0; j < N; ++j) {
+      A(i, j) = row[j].dg_dn;
+      S(i, j) = row[j].g;
     }
+    if (i < N) A(i, i) += kPi;
   }
+  const Eigen::MatrixXcd B = S * Vn;
 
-  if (M > 0) {
+  if (M > 0 && opt.least_squares_by_qr) {
+    sol.phi = A.colPivHouseholderQr().solve(B);
+  } else if (M > 0) {
     Eigen::MatrixXcd AhA(N, N);
     AhA.setZero();
     AhA.selfadjointView<Eigen::Lower>().rankUpdate(A.adjoint());
-    const Eigen::MatrixXcd AhB = A.adjoint() * B;
-    sol.phi = AhA.selfadjointView<Eigen::Lower>().llt().solve(AhB);
+    sol.phi = A.adjoint() * B;
+    cholesky_solve_in_place(AhA, sol.phi);
   } else {
     sol.phi = A.partialPivLu().solve(B);
   }
@@ -334,7 +400,6 @@ SectionExcitation excitation_result(const InternalSolution& sol, int col, int di
                                     const BemOptions& opt) {
   const Discretisation& d = sol.disc;
   const int N = static_cast<int>(d.panels.size());
-  const double K = sol.K;
   const cd pref = -kI * omega * opt.rho_kg_m3;
   const cd phi0_amp = -kI * (opt.g_m_s2 / omega);
   Eigen::Vector3cd fk = Eigen::Vector3cd::Zero(), dif = Eigen::Vector3cd::Zero();
@@ -401,17 +466,6 @@ void validate_section(const SectionGeometry& g) {
              ": consecutive points must be distinct");
       }
     }
-    // Orientation: contour + lid must be counter-clockwise in (y, z) (starboard, down round the keel, up to
-    // port, back along the waterline), so that right-of-travel normals point into the fluid.
-    double area2 = 0.0;
-    for (std::size_t i = 0; i < P.size(); ++i) {
-      const auto [a, b] = closed_segment(P, i);
-      area2 += a.x() * b.y() - b.x() * a.y();
-    }
-    if (area2 <= 0.0) {
-      fail(where + ": the contour runs from port to starboard (or encloses no area); points must be ordered "
-                   "from the starboard waterline point (smaller y) round the keel to the port waterline point");
-    }
     // Self-intersection of the closed polygon (contour + waterline lid): non-adjacent segments must not meet,
     // adjacent ones must not fold back onto each other.
     const std::size_t ns = P.size();  // number of closed segments
@@ -433,6 +487,18 @@ void validate_section(const SectionGeometry& g) {
                     : " meets segment " + std::to_string(j) + " " + pt(e) + "-" + pt(f)));
         }
       }
+    }
+    // Orientation (checked after self-intersection, so the polygon is simple): contour + lid must be
+    // counter-clockwise in (y, z) (starboard, down round the keel, up to port, back along the waterline),
+    // so that right-of-travel normals point into the fluid.
+    double area2 = 0.0;
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      const auto [a, b] = closed_segment(P, i);
+      area2 += a.x() * b.y() - b.x() * a.y();
+    }
+    if (area2 <= 0.0) {
+      fail(where + ": the contour runs from port to starboard (or encloses no area); points must be ordered "
+                   "from the starboard waterline point (smaller y) round the keel to the port waterline point");
     }
   }
   for (std::size_t p1 = 0; p1 < g.pieces.size(); ++p1) {

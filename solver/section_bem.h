@@ -42,8 +42,12 @@ struct BemOptions {
   bool remove_irregular_frequencies = true;
   /// Interior waterline points PER PIECE; -1: automatic, M = clamp(round(4 K B / pi), 4, 20) with B the
   /// waterline beam of the piece (about 4 points per half-wave of the highest interior mode below K).
+  /// The points are the midpoints of M equal parts of the waterline, so none lies on a waterline end.
   /// Ignored when remove_irregular_frequencies is false.
   int interior_points = -1;
+  /// Added: solve the lid-augmented least-squares system with Eigen::ColPivHouseholderQR instead of the
+  /// (faster) normal equations with Cholesky. For cross-checking; results agree to ~1e-10.
+  bool least_squares_by_qr = false;
 };
 
 /// One straight panel. normal points out of the body into the fluid: for the prescribed point order

@@ -6,48 +6,66 @@
 
 namespace driftstrip {
 
-SectionContour panel_contour(const SectionPiece& piece, int panels, double corner_deg) {
+SectionContour panel_contour(const SectionPiece& piece, int panels, double corner_deg, const PanelSpacing& spacing) {
   const auto& p = piece.points;
   const std::size_t n = p.size();
-  std::vector<double> s(n, 0.0);
-  for (std::size_t i = 1; i < n; ++i) s[i] = s[i - 1] + (p[i] - p[i - 1]).norm();
-  // Corner indices (kept exactly), always including both ends.
-  std::vector<std::size_t> corners{0};
-  const double cmin = std::cos(corner_deg * M_PI / 180.0);
+  std::vector<double> len(n - 1);
+  for (std::size_t i = 0; i + 1 < n; ++i) len[i] = (p[i + 1] - p[i]).norm();
+  // Turning angle at each interior vertex.
+  std::vector<double> turn(n, 0.0);
   for (std::size_t i = 1; i + 1 < n; ++i) {
     const Eigen::Vector2d a = (p[i] - p[i - 1]).normalized(), b = (p[i + 1] - p[i]).normalized();
-    if (a.dot(b) < cmin) corners.push_back(i);
+    turn[i] = std::acos(std::clamp(a.dot(b), -1.0, 1.0));
   }
-  corners.push_back(n - 1);
-  const double total = s.back();
-  // Share the panels between the stretches between corners in proportion to their length, at
-  // least one each, by plain rounding: mirror-image stretches get the same count, so a symmetric
-  // contour stays symmetric (a largest-remainder rule would break ties on one side). The total
-  // may differ from `panels` by a few.
-  const std::size_t m = corners.size() - 1;
-  std::vector<int> count(m);
-  for (std::size_t k = 0; k < m; ++k)
-    count[k] = std::max(1, static_cast<int>(std::lround((s[corners[k + 1]] - s[corners[k]]) / total * panels)));
-  SectionContour c;
-  c.points.push_back(p.front());
-  std::size_t seg = 0;
-  for (std::size_t k = 0; k < m; ++k) {
-    const double s0 = s[corners[k]], s1 = s[corners[k + 1]];
-    for (int q = 1; q <= count[k]; ++q) {
-      if (q == count[k]) {
-        c.points.push_back(p[corners[k + 1]]);
-        continue;
-      }
-      const double t = s0 + (s1 - s0) * q / count[k];
-      while (seg + 1 < n - 1 && s[seg + 1] < t) ++seg;
-      const double len = s[seg + 1] - s[seg];
-      const double u = len > 0 ? (t - s[seg]) / len : 0.0;
-      c.points.push_back(p[seg] + u * (p[seg + 1] - p[seg]));
+  double total_len = 0;
+  for (double l : len) total_len += l;
+  // Weighted arc length: each segment's length times a density that grows with the curvature
+  // around it (bilges get more panels) ...
+  const double lref = spacing.curvature_weight * total_len / (2 * M_PI);
+  std::vector<double> w(n, 0.0);
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const double density = 1.0 + (len[i] > 0 ? lref * 0.5 * (turn[i] + turn[i + 1]) / len[i] : 0.0);
+    w[i + 1] = w[i] + len[i] * density;
+  }
+  // ... and the panel ends are spaced in it by t - c sin(2 pi t)/(2 pi), which shortens the panels
+  // at both waterline ends, where the potential varies fastest, by the factor 1 - c.
+  const double c = spacing.end_clustering;
+  auto map = [c](double t) { return t - c * std::sin(2 * M_PI * t) / (2 * M_PI); };
+  auto inverse = [&](double m) {  // map is monotone for c < 1: Newton from t = m
+    double t = m;
+    for (int it = 0; it < 50; ++it) {
+      const double f = map(t) - m, d = 1 - c * std::cos(2 * M_PI * t);
+      const double step = f / d;
+      t -= step;
+      if (std::abs(step) < 1e-15) break;
     }
+    return std::clamp(t, 0.0, 1.0);
+  };
+  // Sharp corners (chines, a flat bottom's edge) are kept as panel ends so that the area is kept:
+  // each stretch between corners gets its rounded share of the panels in the mapped parameter
+  // tau, so that mirror-image stretches get the same number (a symmetric contour stays symmetric).
+  std::vector<std::size_t> corners{0};
+  for (std::size_t i = 1; i + 1 < n; ++i)
+    if (turn[i] > corner_deg * M_PI / 180.0) corners.push_back(i);
+  corners.push_back(n - 1);
+  SectionContour out;
+  out.points.push_back(p.front());
+  std::size_t seg = 0;
+  for (std::size_t k = 0; k + 1 < corners.size(); ++k) {
+    const double ta = inverse(w[corners[k]] / w.back()), tb = inverse(w[corners[k + 1]] / w.back());
+    const int m = std::max(1, static_cast<int>(std::lround((tb - ta) * panels)));
+    for (int q = 1; q < m; ++q) {
+      const double t = w.back() * map(ta + (tb - ta) * q / m);
+      while (seg + 2 < n && w[seg + 1] < t) ++seg;
+      const double dw = w[seg + 1] - w[seg];
+      const double u = dw > 0 ? std::clamp((t - w[seg]) / dw, 0.0, 1.0) : 0.0;
+      out.points.push_back(p[seg] + u * (p[seg + 1] - p[seg]));
+    }
+    out.points.push_back(p[corners[k + 1]]);
   }
-  c.points.front().y() = 0.0;
-  c.points.back().y() = 0.0;
-  return c;
+  out.points.front().y() = 0.0;
+  out.points.back().y() = 0.0;
+  return out;
 }
 
 SectionGeometry station_geometry(const Station& station, int panels, int* skipped_submerged) {

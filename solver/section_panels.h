@@ -9,15 +9,23 @@
 
 namespace driftstrip {
 
-/// Resample one wetted piece to n panels, uniformly in arc length, keeping both waterline ends
-/// exactly on z = 0 and every corner whose turning angle exceeds `corner_deg` (a chine, a flat
-/// bottom's edge), so that the area is kept.
+/// How panels are spread along a contour.
+struct PanelSpacing {
+  double end_clustering = 0.5;    ///< c in [0, 1): panels at the waterline ends are (1 - c) times the mean length
+  double curvature_weight = 0.3;  ///< alpha: extra panels where the contour turns (bilge); 0: by arc length only
+};
+
+/// Resample one wetted piece to about n panels, keeping both waterline ends exactly on z = 0 and
+/// every corner whose turning angle exceeds `corner_deg` (a chine, a flat bottom's edge), so that
+/// the area is kept. Between them the panel ends are spaced in a curvature-weighted arc length
+/// (density 1 + alpha (L / 2 pi) dtheta/ds) by t - c sin(2 pi t)/(2 pi), which clusters them at the
+/// waterline ends. Mirror-image contours get mirror-image panels.
 /// @param[in] piece contour from the starboard to the port waterline
-/// @param[in] panels n >= 4 (about: each stretch between corners gets its rounded share, so that
-///            mirror-image stretches get the same number)
+/// @param[in] panels n >= 4
 /// @param[in] corner_deg corners sharper than this are kept as panel ends
+/// @param[in] spacing clustering parameters
 /// @return about n + 1 points
-SectionContour panel_contour(const SectionPiece& piece, int panels, double corner_deg = 30.0);
+SectionContour panel_contour(const SectionPiece& piece, int panels, double corner_deg = 30.0, const PanelSpacing& spacing = {});
 
 /// All waterline-piercing pieces of a station, the panels shared out by perimeter (at least 8
 /// per piece). Fully submerged pieces are not supported by the solver yet: they are skipped and

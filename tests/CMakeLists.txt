@@ -30,6 +30,10 @@ driftstrip_test(fuzz_corpus_tests fuzz/corpus_test.cpp)
 target_link_libraries(fuzz_corpus_tests PRIVATE driftstrip_case geometry_core)
 
 driftstrip_test(solver_tests
+  solver/complex_expint_test.cpp
+  solver/green2d_test.cpp
+  solver/section_bem_test.cpp
+  solver/section_panels_test.cpp
   solver/strip_test.cpp
   solver/motions_test.cpp
   solver/seakeeping_test.cpp)
