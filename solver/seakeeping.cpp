@@ -224,12 +224,25 @@ ConditionResult SeakeepingSolver::solve(double speed, double heading_deg, double
   so.transom_terms = p_.transom_terms;
   const StripCoefficients coef = strip_coefficients(stations_, sections, speed, so);
   const WaveExcitation exc = strip_excitation(stations_, sections, wave, so);
-  MotionOptions mo;
-  mo.roll_damping_fraction = p_.roll_critical_fraction;
-  const MotionResponse resp = solve_motions(mass_, coef.added_mass, coef.damping, restoring_, exc.total, wave, mo);
+  // The added (viscous) roll damping acts on the ship's own roll, about its x axis: it is a
+  // fraction of critical of the hull-frame roll, B44 = 2 zeta sqrt(C44 (M44 + A44)), and enters the
+  // travel-frame equations as the rotated tensor (roll-roll cos^2, roll-pitch, pitch-pitch sin^2).
+  // Applied to the travel-frame roll diagonal instead, it would be taken from a "roll" stiffened by
+  // sin^2(beta) of the pitch restoring and would overdamp the roll of a drifting ship.
+  const double beta = p_.table.drift_deg * M_PI / 180.0;
+  const Matrix5d m_h = travel_to_hull_matrix(mass_, beta), c_h = travel_to_hull_matrix(restoring_, beta);
+  const Matrix5d a_h = travel_to_hull_matrix(coef.added_mass, beta);
+  const int roll = index(Mode::Roll);
+  Matrix5d b_add_h = Matrix5d::Zero();
+  if (p_.roll_critical_fraction > 0) {
+    if (!(c_h(roll, roll) > 0)) throw std::runtime_error("roll damping: the roll restoring C44 is not positive (GM <= 0)");
+    b_add_h(roll, roll) = additional_roll_damping(p_.roll_critical_fraction, c_h(roll, roll), m_h(roll, roll), a_h(roll, roll));
+  }
+  const Matrix5d b_add = travel_to_hull_matrix(b_add_h, -beta);  // hull -> travel: T B T^T
+  const MotionResponse resp = solve_motions(mass_, coef.added_mass, coef.damping + b_add, restoring_, exc.total, wave, MotionOptions{});
   r.added_mass = coef.added_mass;
   r.damping = coef.damping;
-  r.added_roll_damping = resp.added_roll_damping;
+  r.added_roll_damping = b_add_h(roll, roll);
   r.force_travel = exc.total;
   r.froude_krylov_travel = exc.froude_krylov;
   r.diffraction_travel = exc.diffraction;
@@ -238,7 +251,6 @@ ConditionResult SeakeepingSolver::solve(double speed, double heading_deg, double
   r.motion_travel = resp.xi;
   r.motion_travel(index(Mode::Sway)) = tg.y();
   r.motion_travel(index(Mode::Heave)) = tg.z();
-  const double beta = p_.table.drift_deg * M_PI / 180.0;
   r.motion_hull = travel_to_hull(r.motion_travel, beta, tg.x());
   r.force_hull = travel_to_hull(r.force_travel, beta);
   for (int j = 0; j < 5; ++j)

@@ -113,6 +113,26 @@ TEST(Drift, ThreadsGiveBitIdenticalResults) {
   }
 }
 
+TEST(Drift, AtZeroSpeedAnObliqueCutSeesTheWaveAtChiPlusBeta) {
+  // With U = 0 the drift angle only turns the cutting direction: the hull sees the wave at chi + beta
+  // from its own x axis, so its hull-frame heave and pitch must match the plain strip method
+  // (beta = 0) at heading chi + beta. This checks the heading and frame bookkeeping end to end.
+  // Sway, roll and yaw are not compared: hull sway needs the travel-frame surge, which strip theory
+  // does not solve (8-9 % of the sway force at 5 deg here), and hull roll is the difference
+  // cos(beta) F4_t - sin(beta) F5_t of two moments four times its size (docs/validation.md).
+  const double beta = 5.0;
+  SeakeepingSolver cut = sr108().solver(beta), plain = sr108().solver(0.0);
+  for (double chi : {90.0, 135.0, 180.0})
+    for (double r : {0.8, 1.5, 2.9}) {
+      const ConditionResult a = cut.solve(0.0, chi, omega_of(r)), b = plain.solve(0.0, chi + beta, omega_of(r));
+      ASSERT_TRUE(a.solved && b.solved);
+      const double heave = std::abs(b.motion_hull(1)), pitch = std::abs(b.motion_hull(3)) / b.wave_number_1_m;
+      const double scale = std::max(heave, pitch);
+      EXPECT_NEAR(std::abs(a.motion_hull(1)), heave, 0.02 * scale) << "heave, chi " << chi << " lambda/L " << r;
+      EXPECT_NEAR(std::abs(a.motion_hull(3)) / a.wave_number_1_m, pitch, 0.02 * scale) << "pitch, chi " << chi << " lambda/L " << r;
+    }
+}
+
 TEST(Drift, FrequencyGridInterpolationMatchesDirectSolves) {
   // Sections solved on a 40-point grid of encounter frequencies and interpolated must give the
   // motions of direct solves: measured 1.7e-5 of the largest nondimensional response (4-point
