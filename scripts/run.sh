@@ -8,6 +8,7 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 exe="${DRIFTSTRIP_BUILD_DIR:-$root/build}/apps/driftstrip"
 out="$root/out/sr108"
 mkdir -p "$root/out"
+rm -rf "$out"   # our own output folder from an earlier run
 "$exe" check "$root/meshes/sr108.stl"
 "$exe" hydrostatics "$root/meshes/sr108.stl" --draft 9.5 --lpp 175
 "$exe" solve "$root/examples/sr108_drift.toml" -o "$out"
