@@ -7,7 +7,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -82,6 +85,110 @@ TEST(Cli, OffsetsRefuseBadArgumentsAndLeaveNoFile) {
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.out.find("not a driftstrip offset file"), std::string::npos) << bad.out;
   EXPECT_FALSE(std::filesystem::exists(svg + ".2"));
+}
+
+/// A small valid case around meshes/wigley3.stl; `edit` replaces one line.
+std::string write_case(const std::string& name, const std::string& from, const std::string& to) {
+  std::string text = std::string("[hull]\nmesh = \"") + DRIFTSTRIP_SOURCE_DIR + "/meshes/wigley3.stl\"\ndraft_m = 0.1875\nlpp_m = 3.0\n"
+                     "[mass]\nkg_m = 0.12\nradius_of_gyration_m = { roll = 0.1, pitch = 0.75, yaw = 0.75 }\n"
+                     "[environment]\nrho_kg_m3 = 1000\n[sections]\nstations = 8\npanels = 20\n"
+                     "[conditions]\nfroude = [0.2]\nheading_deg = [180, 135]\nwavelength_over_lpp = { from = 0.8, to = 2.0, count = 4 }\n";
+  if (!from.empty()) {
+    const auto p = text.find(from);
+    EXPECT_NE(p, std::string::npos) << from;
+    text.replace(p, from.size(), to);
+  }
+  const std::string path = ::testing::TempDir() + "/" + name;
+  FILE* f = fopen(path.c_str(), "w");
+  fputs(text.c_str(), f);
+  fclose(f);
+  return path;
+}
+
+TEST(Cli, SolveWritesTheDocumentedOutputs) {
+  const std::string out = ::testing::TempDir() + "/driftstrip_solve_ok";
+  std::filesystem::remove_all(out);
+  const RunResult r = run("solve " + write_case("ok.toml", "", "") + " -o " + out);
+  ASSERT_EQ(r.status, 0) << r.out;
+  for (const char* f : {"raos.csv", "excitation.csv", "coefficients.csv", "summary.json", "offsets/beta_0.off", "offsets/body_plan.svg",
+                        "plots/rao_heave_heading180_fn0.200_travel.svg"})
+    EXPECT_TRUE(std::filesystem::exists(out + "/" + f)) << f;
+  std::ifstream in(out + "/raos.csv");
+  std::string line;
+  std::getline(in, line);
+  std::getline(in, line);
+  EXPECT_EQ(line, "drift_deg,heading_deg,froude,speed_m_s,omega_rad_s,omega_e_rad_s,wavelength_over_lpp,frame,mode,amplitude,phase_deg,amplitude_nondim");
+  int rows = 0;
+  while (std::getline(in, line)) {
+    ++rows;
+    EXPECT_EQ(line.find("nan"), std::string::npos) << line;
+  }
+  EXPECT_EQ(rows, 2 * 4 * 2 * 5);  // headings x waves x frames x modes
+  // identical results with one and two threads
+  const RunResult r1 = run("solve " + write_case("ok.toml", "", "") + " -o " + out + "_t1 --threads 1");
+  const RunResult r2 = run("solve " + write_case("ok.toml", "", "") + " -o " + out + "_t2 --threads 2");
+  ASSERT_EQ(r1.status, 0);
+  ASSERT_EQ(r2.status, 0);
+  for (const char* f : {"raos.csv", "excitation.csv", "coefficients.csv"}) {
+    std::ifstream a(out + "_t1/" + f), b(out + "_t2/" + f);
+    std::stringstream sa, sb;
+    sa << a.rdbuf();
+    sb << b.rdbuf();
+    EXPECT_EQ(sa.str(), sb.str()) << f;
+  }
+}
+
+TEST(Cli, BadCaseFilesNameTheKeyAndLeaveNoOutput) {
+  struct Bad {
+    std::string from, to, expect;
+  };
+  const std::vector<Bad> cases = {
+      {"draft_m = 0.1875", "", "draft_m: missing"},
+      {"draft_m = 0.1875", "draft_m = -1", "draft_m: must be positive"},
+      {"draft_m = 0.1875", "draft_m = \"deep\"", "expected a number"},
+      {"kg_m = 0.12", "kg_m = 0.5", "metacentre"},
+      {"froude = [0.2]", "froude = []", "the list is empty"},
+      {"stations = 8", "stations = 8\nstatoins = 9", "unknown key 'statoins'"},
+      {"[environment]", "[enviroment]", "unknown table or key 'enviroment'"},
+      {"lpp_m = 3.0", "lpp_m = = 3.0", "not valid TOML"},
+      {"heading_deg = [180, 135]", "heading_deg = [180, 135]\ndrift_deg = [95]", "between -90 and 90"},
+  };
+  const std::string out = ::testing::TempDir() + "/driftstrip_solve_bad";
+  for (const auto& c : cases) {
+    std::filesystem::remove_all(out);
+    const std::string path = write_case("bad.toml", c.from, c.to);
+    const RunResult r = run("solve " + path + " -o " + out);
+    EXPECT_EQ(r.status, 2) << c.to << ": " << r.out;
+    EXPECT_NE(r.out.find(c.expect), std::string::npos) << c.to << ": " << r.out;
+    EXPECT_NE(r.out.find("bad.toml"), std::string::npos) << r.out;
+    EXPECT_FALSE(std::filesystem::exists(out)) << c.to;
+    EXPECT_FALSE(std::filesystem::exists(out + ".partial")) << c.to;
+  }
+}
+
+TEST(Cli, InterruptLeavesNoOutput) {
+  const std::string out = ::testing::TempDir() + "/driftstrip_solve_int";
+  std::filesystem::remove_all(out);
+  const std::string cmd = std::string(DRIFTSTRIP_EXE) + " solve " + DRIFTSTRIP_SOURCE_DIR + "/examples/sr108_drift.toml -o " + out +
+                          " --threads 1 >/dev/null 2>&1 & pid=$!; sleep 0.5; kill -INT $pid; wait $pid; echo $?";
+  std::unique_ptr<FILE, int (*)(FILE*)> p(popen(cmd.c_str(), "r"), pclose);
+  char buf[64] = {};
+  ASSERT_NE(fgets(buf, sizeof buf, p.get()), nullptr);
+  EXPECT_EQ(std::string(buf), "130\n");
+  EXPECT_FALSE(std::filesystem::exists(out));
+  EXPECT_FALSE(std::filesystem::exists(out + ".partial"));
+}
+
+TEST(Cli, SectionSemicircleAndBadInput) {
+  RunResult r = run("section --semicircle 1 --omega 0.99,1.98 --rho 1000 --g 9.81");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("omega_rad_s,mode_i,mode_j,added_mass,damping"), std::string::npos);
+  r = run("section --semicircle 1 --omega -1");
+  EXPECT_EQ(r.status, 2) << r.out;
+  r = run("section --semicircle 1 --omega nan");
+  EXPECT_EQ(r.status, 2) << r.out;
+  r = run("section --rectangle 2 1 --omega 1 --excitation-heading 45");
+  EXPECT_EQ(r.status, 2) << r.out;
 }
 
 }  // namespace
