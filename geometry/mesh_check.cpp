@@ -2,10 +2,9 @@
 // One of the two translation units that include CGAL (the other is slicing.cpp).
 #include "geometry/mesh_check.h"
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
-#include <CGAL/Surface_mesh.h>
+
+#include "geometry/cgal_surface_mesh.h"
 
 #include <algorithm>
 #include <cmath>
@@ -17,8 +16,8 @@
 namespace driftstrip {
 namespace {
 
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using SurfaceMesh = CGAL::Surface_mesh<Kernel::Point_3>;
+using cgal::Kernel;
+using cgal::SurfaceMesh;
 
 int find_root(std::vector<int>& parent, int i) {
   while (parent[i] != i) i = parent[i] = parent[parent[i]];
@@ -131,16 +130,9 @@ MeshReport check_mesh(TriangleMesh& mesh, const MeshCheckOptions& opt) {
 
   r.self_intersections = -1;
   if (opt.test_self_intersections && r.non_manifold_edges == 0 && r.inconsistent_edges == 0 && r.duplicate_faces == 0) {
-    std::vector<Kernel::Point_3> points;
-    points.reserve(mesh.vertices.size());
-    for (const auto& v : mesh.vertices) points.emplace_back(v.x(), v.y(), v.z());
-    std::vector<std::vector<std::size_t>> polygons;
-    polygons.reserve(mesh.faces.size());
-    for (const auto& t : mesh.faces) polygons.push_back({std::size_t(t[0]), std::size_t(t[1]), std::size_t(t[2])});
     namespace PMP = CGAL::Polygon_mesh_processing;
-    if (PMP::is_polygon_soup_a_polygon_mesh(polygons)) {
-      SurfaceMesh sm;
-      PMP::polygon_soup_to_polygon_mesh(points, polygons, sm);
+    SurfaceMesh sm;
+    if (cgal::to_surface_mesh(mesh, sm)) {
       std::vector<std::pair<SurfaceMesh::Face_index, SurfaceMesh::Face_index>> pairs;
       PMP::self_intersections(sm, std::back_inserter(pairs));
       r.self_intersections = static_cast<int>(pairs.size());

@@ -5,10 +5,9 @@
 #include <CGAL/AABB_halfedge_graph_segment_primitive.h>
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_slicer.h>
-#include <CGAL/Surface_mesh.h>
+
+#include "geometry/cgal_surface_mesh.h"
 
 #include <algorithm>
 #include <cmath>
@@ -16,8 +15,8 @@
 namespace driftstrip {
 namespace {
 
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using SurfaceMesh = CGAL::Surface_mesh<Kernel::Point_3>;
+using cgal::Kernel;
+using cgal::SurfaceMesh;
 using Polyline = std::vector<Kernel::Point_3>;
 using HGSP = CGAL::AABB_halfedge_graph_segment_primitive<SurfaceMesh>;
 using AabbTraits = CGAL::AABB_traits<Kernel, HGSP>;
@@ -93,18 +92,10 @@ struct HullSlicer::Impl {
 };
 
 HullSlicer::HullSlicer(const TriangleMesh& m) : impl_(new Impl) {
-  std::vector<Kernel::Point_3> pts;
-  pts.reserve(m.vertices.size());
-  for (const auto& v : m.vertices) pts.emplace_back(v.x(), v.y(), v.z());
-  std::vector<std::vector<std::size_t>> polys;
-  polys.reserve(m.faces.size());
-  for (const auto& f : m.faces) polys.push_back({std::size_t(f[0]), std::size_t(f[1]), std::size_t(f[2])});
-  namespace PMP = CGAL::Polygon_mesh_processing;
-  if (!PMP::is_polygon_soup_a_polygon_mesh(polys)) {
+  if (!cgal::to_surface_mesh(m, impl_->mesh)) {
     delete impl_;
     throw InputError("the hull mesh is not a manifold surface; run 'driftstrip check' on it");
   }
-  PMP::polygon_soup_to_polygon_mesh(pts, polys, impl_->mesh);
   // One AABB tree of the edges, reused by every cut (CGAL mesh_slicer_example.cpp).
   impl_->tree.insert(edges(impl_->mesh).first, edges(impl_->mesh).second, impl_->mesh);
   impl_->tree.build();
