@@ -128,6 +128,10 @@ void SeakeepingSolver::solve_into_cache(const std::vector<double>& omegas, int t
       const std::size_t f = t / ns, k = t % ns;
       try {
         out[f][k] = solve_radiation(stations_[k].geometry, todo[f], p_.bem);
+        const RadiationSolution& r = out[f][k];
+        if (!r.added_mass.allFinite() || !r.damping.allFinite() || !r.potential.allFinite())
+          throw std::runtime_error("non-finite section coefficients at stage 'section', station x = " + std::to_string(stations_[k].x_m) +
+                                   " m, omega_e = " + std::to_string(todo[f]) + " rad/s");
       } catch (...) {
         std::lock_guard<std::mutex> lock(failure_mutex);
         if (!failure) failure = std::current_exception();
