@@ -6,3 +6,8 @@ target_compile_definitions(bench_geometry PRIVATE DRIFTSTRIP_SOURCE_DIR="${PROJE
 add_executable(bench_solver solver_bench.cpp)
 target_link_libraries(bench_solver PRIVATE driftstrip_app benchmark::benchmark)
 target_compile_definitions(bench_solver PRIVATE DRIFTSTRIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Section BEM kernels: whole solves, the geometry / wave / solve split, and cached sweeps.
+add_executable(bench_section_bem section_bem_bench.cpp)
+target_include_directories(bench_section_bem PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(bench_section_bem PRIVATE solver benchmark::benchmark)

@@ -4,6 +4,7 @@
 
 #include "solver/complex_expint.h"
 #include "solver/detail/expint_series.h"
+#include "solver/detail/panel_rows.h"
 
 #include <algorithm>
 #include <cmath>
@@ -177,90 +178,170 @@ GreenPoint green2d(const Eigen::Vector2d& p, const Eigen::Vector2d& q, double K)
   return g;
 }
 
-PolylineGreenIntegrator::PolylineGreenIntegrator(double K, const std::vector<Eigen::Vector2d>& nodes,
-                                                 const std::vector<Eigen::Vector2d>& normals)
-    : K_(K), log_K_(std::log(K)), two_log_K_plus_one_(2.0 * (1.0 + std::log(K))), nodes_(nodes) {
-  const std::size_t m = nodes_.size();
-  panels_.resize(m > 0 ? m - 1 : 0);
+namespace detail {
+
+PolylineFrames make_frames(const std::vector<Eigen::Vector2d>& nodes, const std::vector<Eigen::Vector2d>& normals) {
+  PolylineFrames pf;
+  pf.nodes = nodes;
+  const std::size_t m = nodes.size();
+  pf.panels.resize(m > 0 ? m - 1 : 0);
   for (std::size_t j = 0; j + 1 < m; ++j) {
-    PanelFrame& f = panels_[j];
-    const Eigen::Vector2d d = nodes_[j + 1] - nodes_[j];
+    PolylineFrames::Frame& f = pf.panels[j];
+    const Eigen::Vector2d d = nodes[j + 1] - nodes[j];
     f.L = d.norm();
-    f.a = nodes_[j];
+    f.a = nodes[j];
     f.t = d / f.L;
     f.n = normals[j];
     f.am = Eigen::Vector2d(f.a.x(), -f.a.y());
     f.tm = Eigen::Vector2d(f.t.x(), -f.t.y());
     f.nm = Eigen::Vector2d(f.n.x(), -f.n.y());
   }
-  src_plus_.resize(m);
-  src_minus_.resize(m);
-  for (std::size_t k = 0; k < m; ++k) {
-    const double e = std::exp(K * nodes_[k].y());
-    const double c = std::cos(K * nodes_[k].x()), s = std::sin(K * nodes_[k].x());
-    src_plus_[k] = cd(e * c, -e * s);
-    src_minus_[k] = cd(e * c, e * s);
-  }
-  terms_.resize(m);
+  return pf;
 }
 
-void PolylineGreenIntegrator::integrate(const Eigen::Vector2d& p, int self_panel, PanelIntegral* out) {
-  const std::size_t m = nodes_.size();
-  const double y = p.x(), z = p.y();
-  // Field factors of e^{-Z} = e^{K(z+zeta)} e^{iK|y-xi|}: e^{Kz +/- iKy}.
-  const double ez = std::exp(K_ * z);
-  const cd fld_plus(ez * std::cos(K_ * y), ez * std::sin(K_ * y));
-  const cd fld_minus = std::conj(fld_plus);
-  constexpr double kHalfPi = 0.5 * kPi;
+PolylineWave make_wave(const PolylineFrames& f, double K) {
+  PolylineWave w;
+  w.K = K;
+  w.log_K = std::log(K);
+  w.c_len = 2.0 * (1.0 + std::log(K));
+  const std::size_t m = f.nodes.size();
+  w.src_plus.resize(m);
+  w.src_minus.resize(m);
   for (std::size_t k = 0; k < m; ++k) {
-    const Eigen::Vector2d& q = nodes_[k];
-    NodeTerms& nt = terms_[k];
+    const double e = std::exp(K * f.nodes[k].y());
+    const double c = std::cos(K * f.nodes[k].x()), s = std::sin(K * f.nodes[k].x());
+    w.src_plus[k] = cd(e * c, -e * s);
+    w.src_minus[k] = cd(e * c, e * s);
+  }
+  return w;
+}
+
+void geometry_row(const PolylineFrames& pf, const Eigen::Vector2d& p, int self_panel, double* half_log_r3,
+                  double* arg_mZ, double* sg, double* dg) {
+  const int m = pf.node_count();
+  const double y = p.x(), z = p.y();
+  constexpr double kHalfPi = 0.5 * kPi;
+  // Per node: log r1^2, log r3^2, the polar angle of q - p and that of q' - p (the latter from arg(-Z)).
+  // Small fixed-size scratch on the stack for the usual sizes, heap beyond.
+  constexpr int kStack = 256;
+  double buf[3 * kStack];
+  std::vector<double> heap;
+  double* lr1 = buf;
+  if (m > kStack) {
+    heap.resize(3 * static_cast<std::size_t>(m));
+    lr1 = heap.data();
+  }
+  double* phi1 = lr1 + (m > kStack ? m : kStack);
+  double* phi3 = phi1 + (m > kStack ? m : kStack);
+  for (int k = 0; k < m; ++k) {
+    const Eigen::Vector2d& q = pf.nodes[k];
     const double dy = y - q.x();
     const double dz1 = z - q.y(), dz3 = std::min(0.0, z + q.y());
     const double r1sq = dy * dy + dz1 * dz1, r3sq = dy * dy + dz3 * dz3;
-    nt.log_r1_sq = log_sq(r1sq);
-    nt.log_r3_sq = log_sq(r3sq);
-    nt.phi1 = atan2_cephes(-dz1, -dy);  // polar angle of q - p
+    lr1[k] = log_sq(r1sq);
+    half_log_r3[k] = 0.5 * log_sq(r3sq);
+    phi1[k] = atan2_cephes(-dz1, -dy);  // polar angle of q - p
     // arg(-Z) = atan2(X, -V) = atan2(|y - xi|, z + zeta) in [pi/2, pi]; the polar angle of q' - p,
     // atan2(-(z+zeta), xi - y) in [0, pi], follows from it without a second atan2.
-    const double arg_mZ = atan2_cephes(std::abs(dy), dz3);
-    nt.phi3 = dy <= 0.0 ? arg_mZ - kHalfPi : 3.0 * kHalfPi - arg_mZ;
-    const double V = -K_ * dz3, X = K_ * std::abs(dy);
-    const cd& f = dy >= 0.0 ? fld_plus : fld_minus;
-    const cd& sq = dy >= 0.0 ? src_plus_[k] : src_minus_[k];
-    const cd exp_mZ(f.real() * sq.real() - f.imag() * sq.imag(), f.real() * sq.imag() + f.imag() * sq.real());
-    const cd log_mZ(log_K_ + 0.5 * nt.log_r3_sq, arg_mZ);  // |Z| = K r3
-    nt.wave = make_wave_node(V, X, exp_mZ, log_mZ);
+    const double a = atan2_cephes(std::abs(dy), dz3);
+    arg_mZ[k] = a;
+    phi3[k] = dy <= 0.0 ? a - kHalfPi : 3.0 * kHalfPi - a;
   }
-  for (std::size_t j = 0; j + 1 < m; ++j) {
-    const PanelFrame& f = panels_[j];
-    const NodeTerms& A = terms_[j];
-    const NodeTerms& B = terms_[j + 1];
-    const bool self = static_cast<int>(j) == self_panel;
-    PanelIntegral acc;
+  for (int j = 0; j + 1 < m; ++j) {
+    const PolylineFrames::Frame& f = pf.panels[j];
+    const bool self = j == self_panel;
     // log r1 over the panel (subtended angle from the wrapped difference of polar angles, < pi off the
     // panel), log r3 over its mirror image (both image nodes lie in z >= 0, angles in [0, pi], no wrap).
-    double dphi = B.phi1 - A.phi1;
+    double dphi = phi1[j + 1] - phi1[j];
     if (dphi > kPi) dphi -= 2.0 * kPi;
     if (dphi < -kPi) dphi += 2.0 * kPi;
     double s1, d1, s3, d3;
-    log_segment(p, f.a, f.t, f.n, f.L, A.log_r1_sq, B.log_r1_sq, std::abs(dphi), self, s1, d1);
-    log_segment(p, f.am, f.tm, f.nm, f.L, A.log_r3_sq, B.log_r3_sq, std::abs(B.phi3 - A.phi3), false, s3, d3);
-    acc.g = s1 + s3;
-    acc.dg_dn = d1 + d3;
+    log_segment(p, f.a, f.t, f.n, f.L, lr1[j], lr1[j + 1], std::abs(dphi), self, s1, d1);
+    // log r3^2 = 2 * (0.5 log r3^2) exactly (scaling by 2 is exact).
+    log_segment(p, f.am, f.tm, f.nm, f.L, 2.0 * half_log_r3[j], 2.0 * half_log_r3[j + 1],
+                std::abs(phi3[j + 1] - phi3[j]), false, s3, d3);
+    sg[j] = s1 + s3;
+    dg[j] = d1 + d3;
+  }
+}
+
+void wave_row(const PolylineFrames& pf, const PolylineWave& w, const Eigen::Vector2d& p, const double* half_log_r3,
+              const double* arg_mZ, const double* sg, const double* dg, double* g_re, double* g_im, double* d_re,
+              double* d_im) {
+  const int m = pf.node_count();
+  const double y = p.x(), z = p.y();
+  const double K = w.K;
+  // Field factors of e^{-Z} = e^{K(z+zeta)} e^{iK|y-xi|}: e^{Kz +/- iKy}.
+  const double ez = std::exp(K * z);
+  const cd fld_plus(ez * std::cos(K * y), ez * std::sin(K * y));
+  const cd fld_minus = std::conj(fld_plus);
+  constexpr int kStack = 256;
+  WaveNode buf[kStack];
+  std::vector<WaveNode> heap;
+  WaveNode* nodes = buf;
+  if (m > kStack) {
+    heap.resize(m);
+    nodes = heap.data();
+  }
+  for (int k = 0; k < m; ++k) {
+    const Eigen::Vector2d& q = pf.nodes[k];
+    const double dy = y - q.x();
+    const double dz3 = std::min(0.0, z + q.y());
+    const double V = -K * dz3, X = K * std::abs(dy);
+    const cd& f = dy >= 0.0 ? fld_plus : fld_minus;
+    const cd& sq = dy >= 0.0 ? w.src_plus[k] : w.src_minus[k];
+    const cd exp_mZ(f.real() * sq.real() - f.imag() * sq.imag(), f.real() * sq.imag() + f.imag() * sq.real());
+    const cd log_mZ(w.log_K + half_log_r3[k], arg_mZ[k]);  // |Z| = K r3
+    nodes[k] = make_wave_node(V, X, exp_mZ, log_mZ);
+  }
+  for (int j = 0; j + 1 < m; ++j) {
+    const PolylineFrames::Frame& f = pf.panels[j];
+    PanelIntegral acc;
+    acc.g = sg[j];
+    acc.dg_dn = dg[j];
     // Regular part, split where the panel crosses the vertical through p (s_x changes sign there).
-    const double da = y - f.a.x(), db = y - nodes_[j + 1].x();
+    const double da = y - f.a.x(), db = y - pf.nodes[j + 1].x();
     if ((da > 0.0 && db < 0.0) || (da < 0.0 && db > 0.0)) {
       const double s_star = da / f.t.x();  // xi(s*) = y
-      const double V = std::max(0.0, -K_ * (z + f.a.y() + s_star * f.t.y()));
+      const double V = std::max(0.0, -K * (z + f.a.y() + s_star * f.t.y()));
       const WaveNode mid = wave_node(V, 0.0);
-      regular_piece(A.wave, mid, f.t, f.n, da > 0.0 ? 1.0 : -1.0, s_star, K_, two_log_K_plus_one_, acc);
-      regular_piece(mid, B.wave, f.t, f.n, db > 0.0 ? 1.0 : -1.0, f.L - s_star, K_, two_log_K_plus_one_, acc);
+      regular_piece(nodes[j], mid, f.t, f.n, da > 0.0 ? 1.0 : -1.0, s_star, K, w.c_len, acc);
+      regular_piece(mid, nodes[j + 1], f.t, f.n, db > 0.0 ? 1.0 : -1.0, f.L - s_star, K, w.c_len, acc);
     } else {
       const double sx = (da + db) < 0.0 ? -1.0 : 1.0;
-      regular_piece(A.wave, B.wave, f.t, f.n, sx, f.L, K_, two_log_K_plus_one_, acc);
+      regular_piece(nodes[j], nodes[j + 1], f.t, f.n, sx, f.L, K, w.c_len, acc);
     }
-    out[j] = acc;
+    g_re[j] = acc.g.real();
+    g_im[j] = acc.g.imag();
+    d_re[j] = acc.dg_dn.real();
+    d_im[j] = acc.dg_dn.imag();
+  }
+}
+
+}  // namespace detail
+
+PolylineGreenIntegrator::PolylineGreenIntegrator(double K, const std::vector<Eigen::Vector2d>& nodes,
+                                                 const std::vector<Eigen::Vector2d>& normals)
+    : frames_(detail::make_frames(nodes, normals)), wave_(detail::make_wave(frames_, K)) {
+  const std::size_t m = nodes.size(), n = frames_.panels.size();
+  scratch_.resize(2 * m + 6 * n);
+}
+
+void PolylineGreenIntegrator::integrate(const Eigen::Vector2d& p, int self_panel, PanelIntegral* out) {
+  const std::size_t m = frames_.nodes.size(), n = frames_.panels.size();
+  double* hl = scratch_.data();
+  double* am = hl + m;
+  double* sg = am + m;
+  double* dg = sg + n;
+  double* gr = dg + n;
+  double* gi = gr + n;
+  double* dr = gi + n;
+  double* di = dr + n;
+  detail::geometry_row(frames_, p, self_panel, hl, am, sg, dg);
+  detail::wave_row(frames_, wave_, p, hl, am, sg, dg, gr, gi, dr, di);
+  for (std::size_t j = 0; j < n; ++j) {
+    out[j].g = cd(gr[j], gi[j]);
+    out[j].dg_dn = cd(dr[j], di[j]);
   }
 }
 

@@ -20,6 +20,8 @@
 // normal derivatives are integrated in closed form too.
 #pragma once
 
+#include "solver/detail/panel_rows.h"
+
 #include <Eigen/Core>
 
 #include <complex>
@@ -100,26 +102,12 @@ class PolylineGreenIntegrator {
   void integrate(const Eigen::Vector2d& p, int self_panel, PanelIntegral* out);
 
   /// @return the number of panels.
-  int number_of_panels() const { return static_cast<int>(panels_.size()); }
+  int number_of_panels() const { return frames_.panel_count(); }
 
  private:
-  struct PanelFrame {
-    Eigen::Vector2d a, t, n;     ///< start, unit tangent, unit normal
-    Eigen::Vector2d am, tm, nm;  ///< the same for the mirror image in z = 0
-    double L;                    ///< length
-  };
-  struct NodeTerms {
-    double log_r1_sq, log_r3_sq;  ///< log |p - q|^2, log |p - q'|^2
-    double phi1, phi3;            ///< polar angles of q - p and q' - p
-    WaveNode wave;
-  };
-  double K_;
-  double log_K_;
-  double two_log_K_plus_one_;  ///< 2 (1 + log K), the per-length constant of int G_reg ds
-  std::vector<Eigen::Vector2d> nodes_;
-  std::vector<PanelFrame> panels_;
-  std::vector<std::complex<double>> src_plus_, src_minus_;  ///< e^{K zeta - i K xi}, e^{K zeta + i K xi}
-  std::vector<NodeTerms> terms_;                            ///< scratch, one per node
+  detail::PolylineFrames frames_;
+  detail::PolylineWave wave_;
+  std::vector<double> scratch_;  ///< per-node and per-panel work arrays
 };
 
 /// Convenience wrapper for one panel (tests, diagnostics).

@@ -120,18 +120,23 @@ void SeakeepingSolver::solve_into_cache(const std::vector<double>& omegas, int t
   if (todo.empty()) return;
   const std::size_t ns = stations_.size();
   std::vector<std::vector<RadiationSolution>> out(todo.size(), std::vector<RadiationSolution>(ns));
+  // One task per station: its SectionSolver keeps the frequency-independent influence terms for
+  // the whole sweep (section_bem.h; results identical to separate solves). Each task writes only
+  // its own slots, so any number of threads gives the same bits.
   std::atomic<std::size_t> next{0};
   std::exception_ptr failure;
   std::mutex failure_mutex;
   auto work = [&] {
-    for (std::size_t t; (t = next.fetch_add(1)) < todo.size() * ns;) {
-      const std::size_t f = t / ns, k = t % ns;
+    for (std::size_t k; (k = next.fetch_add(1)) < ns;) {
       try {
-        out[f][k] = solve_radiation(stations_[k].geometry, todo[f], p_.bem);
-        const RadiationSolution& r = out[f][k];
-        if (!r.added_mass.allFinite() || !r.damping.allFinite() || !r.potential.allFinite())
-          throw std::runtime_error("non-finite section coefficients at stage 'section', station x = " + std::to_string(stations_[k].x_m) +
-                                   " m, omega_e = " + std::to_string(todo[f]) + " rad/s");
+        SectionSolver section(stations_[k].geometry, p_.bem);
+        for (std::size_t f = 0; f < todo.size(); ++f) {
+          out[f][k] = section.radiation(todo[f]);
+          const RadiationSolution& r = out[f][k];
+          if (!r.added_mass.allFinite() || !r.damping.allFinite() || !r.potential.allFinite())
+            throw std::runtime_error("non-finite section coefficients at stage 'section', station x = " + std::to_string(stations_[k].x_m) +
+                                     " m, omega_e = " + std::to_string(todo[f]) + " rad/s");
+        }
       } catch (...) {
         std::lock_guard<std::mutex> lock(failure_mutex);
         if (!failure) failure = std::current_exception();

@@ -3,6 +3,8 @@
 #include "solver/section_bem.h"
 
 #include "solver/green2d.h"
+#include "solver/detail/panel_rows.h"
+#include "solver/detail/dense_kernels.h"
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
@@ -10,6 +12,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -68,23 +72,19 @@ std::pair<Vector2d, Vector2d> closed_segment(const std::vector<Vector2d>& P, std
 // Discretisation
 
 /// Panels of all pieces plus, per piece, the node and normal arrays the Green integrator takes.
+/// Frequency-independent; the interior waterline points (whose number may depend on K) come from lid_points.
 struct Discretisation {
   std::vector<Panel> panels;                      ///< all pieces, in order
   std::vector<std::vector<Vector2d>> nodes;       ///< per piece (waterline ends snapped to z = 0)
   std::vector<std::vector<Vector2d>> normals;     ///< per piece, per panel
   std::vector<int> first_panel;                   ///< per piece, index of its first panel in `panels`
-  std::vector<Vector2d> lid;                      ///< interior waterline points of all pieces
+  std::vector<double> wl_start, wl_beam;          ///< per piece, waterline [y_s, y_s + beam]
 };
 
-/// Builds Frank's straight panels (one per pair of consecutive offset points) and the interior waterline
-/// points. Lid points of a piece sit at the midpoints of M equal parts of its waterline [y_s, y_e], so that
-/// none coincides with a waterline end (where the body panel meets z = 0) and they are symmetric for a
-/// symmetric section.
-/// @param[in] g    validated geometry.
-/// @param[in] K    wave number (for the automatic lid point count).
-/// @param[in] opt  options (removal switch, point count).
+/// Builds Frank's straight panels (one per pair of consecutive offset points).
+/// @param[in] g  validated geometry.
 /// @return the discretisation.
-Discretisation discretise(const SectionGeometry& g, double K, const BemOptions& opt) {
+Discretisation discretise(const SectionGeometry& g) {
   Discretisation d;
   for (const SectionContour& piece : g.pieces) {
     std::vector<Vector2d> P = piece.points;
@@ -103,17 +103,40 @@ Discretisation discretise(const SectionGeometry& g, double K, const BemOptions& 
       normals.push_back(p.normal);
       d.panels.push_back(p);
     }
+    const double ys = std::min(P.front().x(), P.back().x()), ye = std::max(P.front().x(), P.back().x());
+    d.wl_start.push_back(ys);
+    d.wl_beam.push_back(ye - ys);
     d.nodes.push_back(P);
     d.normals.push_back(normals);
-    if (opt.remove_irregular_frequencies) {
-      const double ys = std::min(P.front().x(), P.back().x()), ye = std::max(P.front().x(), P.back().x());
-      const double beam = ye - ys;
-      int M = opt.interior_points;
-      if (M < 0) M = std::clamp(static_cast<int>(std::lround(4.0 * K * beam / kPi)), 4, 20);
-      for (int i = 0; i < M; ++i) d.lid.emplace_back(ys + (i + 0.5) * beam / M, 0.0);
-    }
   }
   return d;
+}
+
+/// Number of interior waterline points of piece pc at wave number K (0 if the removal is off).
+/// @param[in] d    discretisation.
+/// @param[in] pc   piece index.
+/// @param[in] K    wave number (for the automatic count).
+/// @param[in] opt  options (removal switch, point count).
+/// @return M.
+int lid_count(const Discretisation& d, std::size_t pc, double K, const BemOptions& opt) {
+  if (!opt.remove_irregular_frequencies) return 0;
+  int M = opt.interior_points;
+  if (M < 0) M = std::clamp(static_cast<int>(std::lround(4.0 * K * d.wl_beam[pc] / kPi)), 4, 20);
+  return M;
+}
+
+/// Interior waterline points of piece pc: the midpoints of M equal parts of its waterline [y_s, y_e], so
+/// that none coincides with a waterline end (where the body panel meets z = 0) and they are symmetric for a
+/// symmetric section.
+/// @param[in] d   discretisation.
+/// @param[in] pc  piece index.
+/// @param[in] M   number of points.
+/// @return the points.
+std::vector<Vector2d> lid_points(const Discretisation& d, std::size_t pc, int M) {
+  std::vector<Vector2d> lid;
+  const double ys = d.wl_start[pc], beam = d.wl_beam[pc];
+  for (int i = 0; i < M; ++i) lid.emplace_back(ys + (i + 0.5) * beam / M, 0.0);
+  return lid;
 }
 
 /// Roll normal n_4 = (y - y_c) n_z - (z - z_c) n_y (theory-notes §2.1) at a point.
@@ -177,75 +200,16 @@ std::vector<PanelMoments> panel_moments(const std::vector<Panel>& panels, double
 /// Index into PanelMoments for wave direction s = +1 / -1.
 inline int moment_index(double s) { return s > 0.0 ? 0 : 1; }
 
-/// Solves G X = Y for Hermitian positive definite G by an unblocked Cholesky factorisation G = L L^H
-/// (Golub & Van Loan, Alg. 4.2.1), in place. For the small dense normal matrices here (N <= a few hundred)
-/// this is about twice as fast as Eigen's blocked complex LLT at -O2 without AVX; real arithmetic is written
-/// out on the interleaved (re, im) storage.
-/// @param[in,out] G  N x N, lower triangle used; overwritten by L (lower triangle).
-/// @param[in,out] X  N x r right-hand sides on input, solution on output.
-/// @throws std::runtime_error if G is not numerically positive definite.
-void cholesky_solve_in_place(Eigen::MatrixXcd& G, Eigen::MatrixXcd& X) {
-  const int n = static_cast<int>(G.rows());
-  // Row-major copy of the lower triangle so that the inner products run over contiguous memory.
-  std::vector<double> L(2 * static_cast<std::size_t>(n) * n, 0.0);
-  auto at = [&](int i, int k) -> double* { return &L[2 * (static_cast<std::size_t>(i) * n + k)]; };
-  for (int i = 0; i < n; ++i) {
-    for (int k = 0; k <= i; ++k) {
-      at(i, k)[0] = G(i, k).real();
-      at(i, k)[1] = G(i, k).imag();
-    }
-  }
-  std::vector<double> inv_diag(n);
-  for (int j = 0; j < n; ++j) {
-    const double* lj = at(j, 0);
-    double d = lj[2 * j];
-    for (int k = 0; k < j; ++k) d -= lj[2 * k] * lj[2 * k] + lj[2 * k + 1] * lj[2 * k + 1];
-    if (!(d > 0.0)) throw std::runtime_error("section_bem: normal matrix not positive definite");
-    const double ljj = std::sqrt(d);
-    inv_diag[j] = 1.0 / ljj;
-    at(j, j)[0] = ljj;
-    at(j, j)[1] = 0.0;
-    for (int i = j + 1; i < n; ++i) {
-      double* li = at(i, 0);
-      double sr = li[2 * j], si = li[2 * j + 1];
-      for (int k = 0; k < j; ++k) {  // s -= L_ik conj(L_jk)
-        const double ar = li[2 * k], ai = li[2 * k + 1], br = lj[2 * k], bi = lj[2 * k + 1];
-        sr -= ar * br + ai * bi;
-        si -= ai * br - ar * bi;
-      }
-      li[2 * j] = sr * inv_diag[j];
-      li[2 * j + 1] = si * inv_diag[j];
-    }
-  }
-  for (int c = 0; c < X.cols(); ++c) {
-    cd* x = X.col(c).data();
-    for (int i = 0; i < n; ++i) {  // L y = x
-      const double* li = at(i, 0);
-      double sr = x[i].real(), si = x[i].imag();
-      for (int k = 0; k < i; ++k) {
-        sr -= li[2 * k] * x[k].real() - li[2 * k + 1] * x[k].imag();
-        si -= li[2 * k] * x[k].imag() + li[2 * k + 1] * x[k].real();
-      }
-      x[i] = cd(sr * inv_diag[i], si * inv_diag[i]);
-    }
-    for (int i = n - 1; i >= 0; --i) {  // L^H x = y
-      double sr = x[i].real(), si = x[i].imag();
-      for (int k = i + 1; k < n; ++k) {  // s -= conj(L_ki) x_k
-        const double* lk = at(k, i);
-        sr -= lk[0] * x[k].real() + lk[1] * x[k].imag();
-        si -= lk[0] * x[k].imag() - lk[1] * x[k].real();
-      }
-      x[i] = cd(sr * inv_diag[i], si * inv_diag[i]);
-    }
-  }
-}
+using detail::SplitCols;
+using detail::SplitRows;
 
 /// Number of right-hand sides: 3 radiation modes, then diffraction towards +y and towards -y.
 constexpr int kRad = 3;
 
 /// Everything computed at one frequency, internal e^{-i omega t} convention.
 struct InternalSolution {
-  Discretisation disc;
+  const Discretisation* disc = nullptr;
+  std::vector<Vector2d> lid;        ///< interior waterline points used
   double K = 0.0;
   Eigen::MatrixXd normal_velocity;  ///< N x 3, n_j at midpoints
   Eigen::MatrixXcd phi;             ///< N x (3 + number of diffraction problems)
@@ -253,20 +217,91 @@ struct InternalSolution {
   std::vector<int> directions;      ///< direction of each diffraction column
 };
 
+}  // namespace
+
+// ------------------------------------------------------------------------------------------------------
+// SectionSolver: geometry-only (frequency-independent) data cached per section
+
+/// Geometry stage (detail::geometry_row) of a set of field points against every piece.
+struct RowBlock {
+  std::vector<Vector2d> points;
+  int node_stride = 0, panel_stride = 0;  ///< total nodes, total panels
+  std::vector<double> half_log_r3, arg_mZ;  ///< rows x nodes
+  std::vector<double> sg, dg;               ///< rows x panels
+};
+
+struct SectionSolver::Impl {
+  BemOptions opt;
+  Discretisation disc;
+  std::vector<detail::PolylineFrames> frames;  ///< per piece
+  std::vector<int> node_offset;                ///< per piece, first node in the row arrays
+  int total_nodes = 0;
+  RowBlock body;                               ///< panel midpoints (self panels set)
+  std::map<std::pair<std::size_t, int>, RowBlock> lid;  ///< (piece, M) -> lid rows of that piece
+
+  /// Fills the geometry stage of `points`; row r is the midpoint of panel self[r] (global index) or -1.
+  RowBlock make_rows(std::vector<Vector2d> points, const std::vector<int>& self) const {
+    RowBlock b;
+    b.points = std::move(points);
+    b.node_stride = total_nodes;
+    b.panel_stride = static_cast<int>(disc.panels.size());
+    const std::size_t R = b.points.size();
+    b.half_log_r3.resize(R * b.node_stride);
+    b.arg_mZ.resize(R * b.node_stride);
+    b.sg.resize(R * b.panel_stride);
+    b.dg.resize(R * b.panel_stride);
+    for (std::size_t r = 0; r < R; ++r) {
+      for (std::size_t pc = 0; pc < frames.size(); ++pc) {
+        const int j0 = disc.first_panel[pc];
+        const int sp = (self[r] >= j0 && self[r] < j0 + frames[pc].panel_count()) ? self[r] - j0 : -1;
+        const std::size_t no = r * b.node_stride + node_offset[pc], po = r * b.panel_stride + j0;
+        detail::geometry_row(frames[pc], b.points[r], sp, &b.half_log_r3[no], &b.arg_mZ[no], &b.sg[po], &b.dg[po]);
+      }
+    }
+    return b;
+  }
+
+  /// @return the cached lid rows of piece pc with M points (computed on first use).
+  const RowBlock& lid_rows(std::size_t pc, int M) {
+    const auto key = std::make_pair(pc, M);
+    auto it = lid.find(key);
+    if (it == lid.end()) {
+      it = lid.emplace(key, make_rows(lid_points(disc, pc, M), std::vector<int>(M, -1))).first;
+    }
+    return it->second;
+  }
+
+  InternalSolution solve(double omega, const std::vector<int>& directions);
+};
+
+namespace {
+
+/// Wave stage of a row block into rows [row0, row0 + rows) of A (double layer) and S (single layer).
+void wave_rows(const SectionSolver::Impl& s, const RowBlock& b, const std::vector<detail::PolylineWave>& waves,
+               int row0, SplitRows& A, SplitRows& S) {
+  for (std::size_t r = 0; r < b.points.size(); ++r) {
+    const int i = row0 + static_cast<int>(r);
+    for (std::size_t pc = 0; pc < s.frames.size(); ++pc) {
+      const int j0 = s.disc.first_panel[pc];
+      const std::size_t no = r * b.node_stride + s.node_offset[pc], po = r * b.panel_stride + j0;
+      detail::wave_row(s.frames[pc], waves[pc], b.points[r], &b.half_log_r3[no], &b.arg_mZ[no], &b.sg[po],
+                       &b.dg[po], S.row_re(i) + j0, S.row_im(i) + j0, A.row_re(i) + j0, A.row_im(i) + j0);
+    }
+  }
+}
+
+}  // namespace
+
 /// Assembles the influence matrices and solves all problems at once.
 /// Rows: N body collocation points (c = pi) then the lid points (c = 0); columns: panels.
 /// A_ij = c_i delta_ij + int_j dG/dn_q ds,  B = S V with S_ij = int_j G ds (both in closed form).
 /// With lid rows the (N+M) x N system is solved in the least-squares sense through the normal equations
 /// A^H A phi = A^H B (Cholesky; A is well conditioned once the lid rows are in, as in Kashiwagi's code;
 /// checked against ColPivHouseholderQR at an irregular frequency in the tests), without them by LU.
-/// @param[in] g           geometry.
 /// @param[in] omega       frequency.
-/// @param[in] opt         options.
 /// @param[in] directions  diffraction problems to add (+1 / -1), possibly none.
 /// @return the internal solution.
-InternalSolution solve_internal(const SectionGeometry& g, double omega, const BemOptions& opt,
-                                const std::vector<int>& directions) {
-  validate_section(g);
+InternalSolution SectionSolver::Impl::solve(double omega, const std::vector<int>& directions) {
   if (!std::isfinite(omega) || omega <= 0.0) {
     throw std::invalid_argument("section_bem: omega must be finite and > 0, got " + std::to_string(omega));
   }
@@ -279,11 +314,19 @@ InternalSolution solve_internal(const SectionGeometry& g, double omega, const Be
   InternalSolution sol;
   sol.K = omega * omega / opt.g_m_s2;
   const double K = sol.K;
-  sol.disc = discretise(g, K, opt);
+  sol.disc = &disc;
   sol.directions = directions;
-  const Discretisation& d = sol.disc;
+  const Discretisation& d = disc;
+  std::vector<const RowBlock*> lid_blocks;
+  for (std::size_t pc = 0; pc < d.nodes.size(); ++pc) {
+    const int Mp = lid_count(d, pc, K, opt);
+    if (Mp > 0) {
+      lid_blocks.push_back(&lid_rows(pc, Mp));
+      sol.lid.insert(sol.lid.end(), lid_blocks.back()->points.begin(), lid_blocks.back()->points.end());
+    }
+  }
   const int N = static_cast<int>(d.panels.size());
-  const int M = static_cast<int>(d.lid.size());
+  const int M = static_cast<int>(sol.lid.size());
   const int nrhs = kRad + static_cast<int>(directions.size());
 
   // Normal velocities: radiation n_j at midpoints (exact panel averages: n is constant on a panel and n_4 is
@@ -291,56 +334,69 @@ InternalSolution solve_internal(const SectionGeometry& g, double omega, const Be
   // e^{Kz + i s K y} (theory-notes §2.5), so d(phi_0)/dn = K (n_z + i s n_y) phi_0.
   sol.moments = panel_moments(d.panels, K);
   sol.normal_velocity.resize(N, 3);
-  Eigen::MatrixXcd Vn(N, nrhs);
+  SplitCols Vn;
+  Vn.resize(N, nrhs);
   for (int j = 0; j < N; ++j) {
     const Panel& p = d.panels[j];
     sol.normal_velocity(j, 0) = p.normal.x();
     sol.normal_velocity(j, 1) = p.normal.y();
     sol.normal_velocity(j, 2) = roll_normal(p.midpoint, p.normal, opt.roll_axis_m);
-    for (int c = 0; c < kRad; ++c) Vn(j, c) = sol.normal_velocity(j, c);
+    for (int c = 0; c < kRad; ++c) Vn.col_re(c)[j] = sol.normal_velocity(j, c);
     for (std::size_t k = 0; k < directions.size(); ++k) {
       const double s = directions[k];
       // Panel average of -d(phi_0)/dn (exact integral of the exponential over the straight panel).
       const cd phi0_mean = -kI * (opt.g_m_s2 / omega) * sol.moments[j].I0[moment_index(s)] / p.length;
-      Vn(j, kRad + static_cast<int>(k)) = -K * cd(p.normal.y(), s * p.normal.x()) * phi0_mean;
+      const cd v = -K * cd(p.normal.y(), s * p.normal.x()) * phi0_mean;
+      Vn.col_re(kRad + static_cast<int>(k))[j] = v.real();
+      Vn.col_im(kRad + static_cast<int>(k))[j] = v.imag();
     }
   }
 
-  // Influence coefficients, one field point (row) at a time; E1 is evaluated once per (row, node).
-  Eigen::MatrixXcd A(N + M, N);
-  Eigen::MatrixXcd S(N + M, N);
-  std::vector<PolylineGreenIntegrator> integ;
-  integ.reserve(d.nodes.size());
-  for (std::size_t pc = 0; pc < d.nodes.size(); ++pc) integ.emplace_back(K, d.nodes[pc], d.normals[pc]);
-  std::vector<PanelIntegral> row(N);
-  for (int i = 0; i < N + M; ++i) {
-    const Vector2d p = i < N ? d.panels[i].midpoint : d.lid[i - N];
-    for (std::size_t pc = 0; pc < d.nodes.size(); ++pc) {
-      const int j0 = d.first_panel[pc];
-      const int self = (i < N && i >= j0 && i < j0 + integ[pc].number_of_panels()) ? i - j0 : -1;
-      integ[pc].integrate(p, self, row.data() + j0);
-    }
-    for (int j = 0; j < N; ++j) {
-      A(i, j) = row[j].dg_dn;
-      S(i, j) = row[j].g;
-    }
-    if (i < N) A(i, i) += kPi;
+  // Influence coefficients: the cached geometry stage plus the wave stage, one field point (row) at a time;
+  // E1 is evaluated once per (row, node).
+  std::vector<detail::PolylineWave> waves;
+  waves.reserve(frames.size());
+  for (const auto& f : frames) waves.push_back(detail::make_wave(f, K));
+  SplitRows A, S;
+  A.resize(N + M, N);
+  S.resize(N + M, N);
+  wave_rows(*this, body, waves, 0, A, S);
+  int row0 = N;
+  for (const RowBlock* b : lid_blocks) {
+    wave_rows(*this, *b, waves, row0, A, S);
+    row0 += static_cast<int>(b->points.size());
   }
-  const Eigen::MatrixXcd B = S * Vn;
+  for (int i = 0; i < N; ++i) A.row_re(i)[i] += kPi;
+  SplitCols B;
+  detail::times(S, Vn, kRad, B);
 
-  if (M > 0 && opt.least_squares_by_qr) {
-    sol.phi = A.colPivHouseholderQr().solve(B);
-  } else if (M > 0) {
-    Eigen::MatrixXcd AhA(N, N);
-    AhA.setZero();
-    AhA.selfadjointView<Eigen::Lower>().rankUpdate(A.adjoint());
-    sol.phi = A.adjoint() * B;
-    cholesky_solve_in_place(AhA, sol.phi);
+  sol.phi.resize(N, nrhs);
+  if (M > 0 && !opt.least_squares_by_qr) {
+    std::vector<double> Gr, Gi, inv_diag(N);
+    detail::normal_matrix(A, Gr, Gi);
+    SplitCols X;
+    detail::adjoint_times(A, B, X);
+    detail::cholesky_in_place(N, Gr.data(), Gi.data(), inv_diag.data());
+    detail::cholesky_solve(N, Gr.data(), Gi.data(), inv_diag.data(), X);
+    for (int c = 0; c < nrhs; ++c) {
+      for (int j = 0; j < N; ++j) sol.phi(j, c) = cd(X.col_re(c)[j], X.col_im(c)[j]);
+    }
   } else {
-    sol.phi = A.partialPivLu().solve(B);
+    Eigen::MatrixXcd Be(N + M, nrhs);
+    for (int c = 0; c < nrhs; ++c) {
+      for (int i = 0; i < N + M; ++i) Be(i, c) = cd(B.col_re(c)[i], B.col_im(c)[i]);
+    }
+    const Eigen::MatrixXcd Ae = A.to_eigen();
+    if (M > 0) {
+      sol.phi = Ae.colPivHouseholderQr().solve(Be);
+    } else {
+      sol.phi = Ae.partialPivLu().solve(Be);
+    }
   }
   return sol;
 }
+
+namespace {
 
 /// Radiation post-processing in the internal convention, then conjugation to the API convention.
 /// T_kj = -int phi_j n_k ds, a_kj = rho Re T_kj, b_kj = rho omega Im T_kj (theory-notes §2.5);
@@ -351,14 +407,14 @@ InternalSolution solve_internal(const SectionGeometry& g, double omega, const Be
 /// @param[in] opt    options.
 /// @return the API radiation solution.
 RadiationSolution radiation_result(const InternalSolution& sol, double omega, const BemOptions& opt) {
-  const Discretisation& d = sol.disc;
+  const Discretisation& d = *sol.disc;
   const int N = static_cast<int>(d.panels.size());
   const double K = sol.K;
   RadiationSolution r;
   r.omega_rad_s = omega;
   r.wave_number_1_m = K;
   r.panels = d.panels;
-  r.interior_points = d.lid;
+  r.interior_points = sol.lid;
   r.normal_velocity = sol.normal_velocity;
   r.potential = sol.phi.leftCols(kRad).conjugate();
   Eigen::Matrix3cd T = Eigen::Matrix3cd::Zero();
@@ -398,7 +454,7 @@ RadiationSolution radiation_result(const InternalSolution& sol, double omega, co
 /// @return the excitation.
 SectionExcitation excitation_result(const InternalSolution& sol, int col, int dir, double omega,
                                     const BemOptions& opt) {
-  const Discretisation& d = sol.disc;
+  const Discretisation& d = *sol.disc;
   const int N = static_cast<int>(d.panels.size());
   const cd pref = -kI * omega * opt.rho_kg_m3;
   const cd phi0_amp = -kI * (opt.g_m_s2 / omega);
@@ -520,24 +576,61 @@ void validate_section(const SectionGeometry& g) {
   }
 }
 
+SectionSolver::SectionSolver(const SectionGeometry& g, const BemOptions& opt) : impl_(std::make_unique<Impl>()) {
+  validate_section(g);
+  Impl& s = *impl_;
+  s.opt = opt;
+  s.disc = discretise(g);
+  for (std::size_t pc = 0; pc < s.disc.nodes.size(); ++pc) {
+    s.node_offset.push_back(s.total_nodes);
+    s.total_nodes += static_cast<int>(s.disc.nodes[pc].size());
+    s.frames.push_back(detail::make_frames(s.disc.nodes[pc], s.disc.normals[pc]));
+  }
+  std::vector<Vector2d> mid;
+  std::vector<int> self;
+  for (std::size_t j = 0; j < s.disc.panels.size(); ++j) {
+    mid.push_back(s.disc.panels[j].midpoint);
+    self.push_back(static_cast<int>(j));
+  }
+  s.body = s.make_rows(std::move(mid), self);
+}
+
+SectionSolver::~SectionSolver() = default;
+SectionSolver::SectionSolver(SectionSolver&&) noexcept = default;
+SectionSolver& SectionSolver::operator=(SectionSolver&&) noexcept = default;
+
+const std::vector<Panel>& SectionSolver::panels() const { return impl_->disc.panels; }
+
+RadiationSolution SectionSolver::radiation(double omega_rad_s) {
+  const InternalSolution sol = impl_->solve(omega_rad_s, {});
+  return radiation_result(sol, omega_rad_s, impl_->opt);
+}
+
+SectionExcitation SectionSolver::diffraction(double omega_rad_s, int direction) {
+  const InternalSolution sol = impl_->solve(omega_rad_s, {direction});
+  return excitation_result(sol, kRad, direction, omega_rad_s, impl_->opt);
+}
+
+SectionHydrodynamics SectionSolver::solve(double omega_rad_s) {
+  const InternalSolution sol = impl_->solve(omega_rad_s, {1, -1});
+  SectionHydrodynamics h;
+  h.radiation = radiation_result(sol, omega_rad_s, impl_->opt);
+  h.excitation_plus = excitation_result(sol, kRad, 1, omega_rad_s, impl_->opt);
+  h.excitation_minus = excitation_result(sol, kRad + 1, -1, omega_rad_s, impl_->opt);
+  return h;
+}
+
 RadiationSolution solve_radiation(const SectionGeometry& g, double omega_rad_s, const BemOptions& opt) {
-  const InternalSolution sol = solve_internal(g, omega_rad_s, opt, {});
-  return radiation_result(sol, omega_rad_s, opt);
+  return SectionSolver(g, opt).radiation(omega_rad_s);
 }
 
 SectionExcitation solve_beam_diffraction(const SectionGeometry& g, double omega_rad_s, int direction,
                                          const BemOptions& opt) {
-  const InternalSolution sol = solve_internal(g, omega_rad_s, opt, {direction});
-  return excitation_result(sol, kRad, direction, omega_rad_s, opt);
+  return SectionSolver(g, opt).diffraction(omega_rad_s, direction);
 }
 
 SectionHydrodynamics solve_section(const SectionGeometry& g, double omega_rad_s, const BemOptions& opt) {
-  const InternalSolution sol = solve_internal(g, omega_rad_s, opt, {1, -1});
-  SectionHydrodynamics h;
-  h.radiation = radiation_result(sol, omega_rad_s, opt);
-  h.excitation_plus = excitation_result(sol, kRad, 1, omega_rad_s, opt);
-  h.excitation_minus = excitation_result(sol, kRad + 1, -1, omega_rad_s, opt);
-  return h;
+  return SectionSolver(g, opt).solve(omega_rad_s);
 }
 
 }  // namespace driftstrip

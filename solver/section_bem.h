@@ -19,6 +19,7 @@
 #include <Eigen/Core>
 
 #include <complex>
+#include <memory>
 #include <vector>
 
 namespace driftstrip {
@@ -115,6 +116,45 @@ struct SectionHydrodynamics {
 /// @param[in] opt          options.
 /// @return radiation solution and the excitation for both beam-sea directions.
 SectionHydrodynamics solve_section(const SectionGeometry& g, double omega_rad_s, const BemOptions& opt);
+
+/// Added: solver for ONE section at many frequencies (strip-theory sweeps). The constructor validates the
+/// geometry, builds the panels and computes everything that depends on the geometry only: per (collocation
+/// point, node) log r1, log r3 and the polar angles, per (collocation point, panel) the closed-form log r1 /
+/// log r3 single- and double-layer integrals. Each call then adds only the frequency-dependent wave part and
+/// solves. The interior waterline points depend on K through their count M; their geometry rows are cached
+/// per (piece, M) on first use. Results are identical (bit for bit) to solve_radiation / solve_section /
+/// solve_beam_diffraction, which are implemented through this class.
+/// Not thread-safe (the lid cache is filled lazily); use one instance per thread.
+class SectionSolver {
+ public:
+  /// @param[in] g    section geometry (validated with validate_section).
+  /// @param[in] opt  fluid constants, roll axis and irregular-frequency options (copied).
+  /// @throws std::invalid_argument for invalid geometry.
+  SectionSolver(const SectionGeometry& g, const BemOptions& opt);
+  ~SectionSolver();
+  SectionSolver(SectionSolver&&) noexcept;
+  SectionSolver& operator=(SectionSolver&&) noexcept;
+  SectionSolver(const SectionSolver&) = delete;
+  SectionSolver& operator=(const SectionSolver&) = delete;
+
+  /// @param[in] omega_rad_s  frequency, > 0 and finite.
+  /// @return as solve_radiation(g, omega_rad_s, opt).
+  RadiationSolution radiation(double omega_rad_s);
+  /// @param[in] omega_rad_s  frequency, > 0.
+  /// @param[in] direction    +1 / -1.
+  /// @return as solve_beam_diffraction(g, omega_rad_s, direction, opt).
+  SectionExcitation diffraction(double omega_rad_s, int direction);
+  /// @param[in] omega_rad_s  frequency, > 0.
+  /// @return as solve_section(g, omega_rad_s, opt).
+  SectionHydrodynamics solve(double omega_rad_s);
+  /// @return the panels (as in RadiationSolution::panels).
+  const std::vector<Panel>& panels() const;
+
+  struct Impl;  ///< internal
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
 
 /// Validation of input geometry: throws std::invalid_argument with a clear message (which piece, which point,
 /// what was expected) for: no pieces, fewer than 4 points, repeated consecutive points, non-finite values,

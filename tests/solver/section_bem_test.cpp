@@ -617,5 +617,34 @@ TEST(Validation, RejectsBadFrequencyAndDirection) {
   EXPECT_THROW(solve_section(SectionGeometry{}, 1.0, o), std::invalid_argument);
 }
 
+// SectionSolver caches the geometry-only rows (body rows once, lid rows per (piece, M)); a sweep in
+// non-monotone order, so that the lid point count M changes and cached lid rows are reused, must give results
+// identical (bit for bit) to independent solve_section / solve_radiation / solve_beam_diffraction calls.
+TEST(SectionSolver, CachedSweepIdenticalToFreeFunctions) {
+  BemOptions o;
+  o.roll_axis_m = Vector2d(0.1, -0.2);
+  const SectionGeometry g{{polygon({{-1.0, 0.0}, {-0.4, -1.0}, {1.0, -1.0}, {1.0, 0.0}}, {10, 12, 8})}};
+  SectionSolver solver(g, o);
+  EXPECT_EQ(solver.panels().size(), 30u);
+  for (double KB : {0.5, 6.0, 1.0, 0.5, 9.0, 6.0}) {  // M = 4, 8, 4, 4, 11, 8 (beam 2)
+    const double omega = std::sqrt(KB / 2.0 * o.g_m_s2);
+    const SectionHydrodynamics c = solver.solve(omega);
+    const SectionHydrodynamics f = solve_section(g, omega, o);
+    EXPECT_EQ(c.radiation.interior_points.size(), f.radiation.interior_points.size());
+    EXPECT_TRUE((c.radiation.potential.array() == f.radiation.potential.array()).all()) << KB;
+    EXPECT_TRUE((c.radiation.added_mass.array() == f.radiation.added_mass.array()).all()) << KB;
+    EXPECT_TRUE((c.radiation.damping.array() == f.radiation.damping.array()).all()) << KB;
+    EXPECT_TRUE((c.excitation_plus.total.array() == f.excitation_plus.total.array()).all()) << KB;
+    EXPECT_TRUE((c.excitation_minus.total.array() == f.excitation_minus.total.array()).all()) << KB;
+    const RadiationSolution r = solver.radiation(omega);
+    EXPECT_TRUE((r.potential.array() == solve_radiation(g, omega, o).potential.array()).all()) << KB;
+    const SectionExcitation e = solver.diffraction(omega, -1);
+    EXPECT_TRUE((e.total.array() == solve_beam_diffraction(g, omega, -1, o).total.array()).all()) << KB;
+  }
+  EXPECT_THROW(solver.solve(-1.0), std::invalid_argument);
+  EXPECT_THROW(solver.diffraction(1.0, 2), std::invalid_argument);
+  EXPECT_THROW(SectionSolver(SectionGeometry{}, o), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace driftstrip
