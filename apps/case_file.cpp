@@ -266,9 +266,6 @@ SolveCase parse_case(const std::string& text, const std::string& path, bool chec
     if (auto v = s.boolean("offsets")) c.offsets = *v;
     s.no_unknown_keys();
   }
-  if (!c.offsets_path.empty())
-    for (double b : c.drift_deg)
-      if (b != 0) throw InputError(path + ": [conditions] drift_deg: a case with offsets = \"...\" holds one fixed cut; give a mesh to solve at other drift angles");
   return c;
 }
 

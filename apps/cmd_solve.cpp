@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -82,36 +83,65 @@ int run_solve(const SolveArgs& a) {
     }
   } cleanup{tmp};
 
-  if (!c.offsets_path.empty())
-    throw InputError(c.case_path + ": [hull] offsets: solving from an offset file is not supported yet; give mesh = \"...\"");
-  FrameArgs fa;
-  fa.units = c.units;
-  fa.up = c.up;
-  const TriangleMesh mesh0 = load_hull(c.mesh_path, fa);
-  TriangleMesh mesh = mesh0;
-  for (auto& v : mesh.vertices) v += c.translate_m;
-  const double zk = bounding_box(mesh)[0].z();
-  const double zw = zk + c.draft_m;
-  HydrostaticsOptions hopt;
-  hopt.rho_kg_m3 = c.rho_kg_m3;
-  hopt.lpp_m = c.lpp_m;
-  const Hydrostatics h0 = compute_hydrostatics(mesh, zw, hopt);
-  const double gm = h0.km_transverse_m - (c.kg_m + zk);
+  // The hull: a mesh (cut at every drift angle of the case) or one offset table (its own cut).
+  // Both give the hull-frame waterplane and volume data about (0, 0, waterline).
+  TriangleMesh mesh;
+  double zw = 0, zk = 0, breadth = 0;
+  std::optional<Hydrostatics> h0;
+  std::optional<OffsetTable> table;
+  HydrostaticData hd;
+  std::vector<double> drift_deg = c.drift_deg;
+  if (!c.offsets_path.empty()) {
+    table = parse_offset_table(read_file(c.offsets_path), c.offsets_path);
+    if (drift_deg.size() != 1 || drift_deg[0] != table->drift_deg) {
+      if (!(drift_deg.size() == 1 && drift_deg[0] == 0.0))  // 0 is the default: take the table's
+        throw InputError(c.case_path + ": [conditions] drift_deg: the offset table " + c.offsets_path + " is cut at " + g17(table->drift_deg) +
+                         " deg; give drift_deg = [" + g17(table->drift_deg) + "] or a mesh");
+      drift_deg = {table->drift_deg};
+    }
+    if (std::abs(table->draft_m - c.draft_m) > 1e-6 * c.draft_m)
+      throw InputError(c.case_path + ": [hull] draft_m = " + g17(c.draft_m) + " m, but the offset table is cut at " + g17(table->draft_m) + " m");
+    hd = table_hydrostatics_hull(*table, c.rho_kg_m3, c.g_m_s2);
+    for (const auto& st : table->stations) {
+      const auto hb = half_breadths(st, 0.0);
+      if (!std::isnan(hb[0])) breadth = std::max(breadth, hb[0] + hb[1]);
+    }
+    zk = -c.draft_m;  // the table's z is from the waterline: the baseline lies a draft below it
+  } else {
+    FrameArgs fa;
+    fa.units = c.units;
+    fa.up = c.up;
+    mesh = load_hull(c.mesh_path, fa);
+    for (auto& v : mesh.vertices) v += c.translate_m;
+    zk = bounding_box(mesh)[0].z();
+    zw = zk + c.draft_m;
+    HydrostaticsOptions hopt;
+    hopt.rho_kg_m3 = c.rho_kg_m3;
+    hopt.lpp_m = c.lpp_m;
+    h0 = compute_hydrostatics(mesh, zw, hopt);
+    hd = hydrostatic_data(*h0, c.rho_kg_m3, c.g_m_s2);
+    breadth = h0->waterline_breadth_m;
+  }
+  const double volume = hd.volume_m3;
+  const Eigen::Vector3d cob = hd.centre_of_buoyancy_m;  // hull frame, z from the waterline
+  const double z_g = c.kg_m - c.draft_m;                 // centre of gravity from the waterline
+  // GM_T = int y^2 dA / V + z_B - z_G about the centreline (C44 / (rho g V) for m = rho V).
+  const double gm = (hd.int_y2_dA_m4 - hd.int_y_dA_m3 * hd.int_y_dA_m3 / hd.waterplane_area_m2) / volume + cob.z() - z_g;
   if (!(gm > 0))
     throw InputError(c.case_path + ": [mass] kg_m = " + g17(c.kg_m) + " m is at or above the transverse metacentre (KM = " +
-                     g17(h0.km_transverse_m - zk) + " m): the ship is unstable (GM = " + g17(gm) + " m)");
+                     g17(gm + c.kg_m) + " m): the ship is unstable (GM = " + g17(gm) + " m)");
 
   MassProperties mh;
-  mh.mass_kg = c.mass_kg.value_or(c.rho_kg_m3 * h0.volume_m3);
-  mh.cog_m = Eigen::Vector3d(c.lcg_m.value_or(h0.center_of_buoyancy_m.x()), 0.0, c.kg_m + zk - zw);
+  mh.mass_kg = c.mass_kg.value_or(c.rho_kg_m3 * volume);
+  mh.cog_m = Eigen::Vector3d(c.lcg_m.value_or(cob.x()), 0.0, z_g);
   const Eigen::Vector3d& k = c.radius_of_gyration_m;
   mh.inertia_about_cog_kg_m2 = mh.mass_kg * k.cwiseProduct(k).asDiagonal().toDenseMatrix();
   mh.inertia_about_cog_kg_m2(0, 1) = mh.inertia_about_cog_kg_m2(1, 0) = -c.products_of_inertia_kg_m2.x();
   mh.inertia_about_cog_kg_m2(0, 2) = mh.inertia_about_cog_kg_m2(2, 0) = -c.products_of_inertia_kg_m2.y();
   mh.inertia_about_cog_kg_m2(1, 2) = mh.inertia_about_cog_kg_m2(2, 1) = -c.products_of_inertia_kg_m2.z();
-  if (std::abs(mh.cog_m.x() - h0.center_of_buoyancy_m.x()) > 0.005 * c.lpp_m)
+  if (std::abs(mh.cog_m.x() - cob.x()) > 0.005 * c.lpp_m)
     fmt::print(stderr, "warning: LCG {:.3f} m differs from the LCB {:.3f} m: the ship would trim; the motions are linearised about even keel\n",
-               mh.cog_m.x(), h0.center_of_buoyancy_m.x());
+               mh.cog_m.x(), cob.x());
 
   std::vector<double> speeds;
   for (double f : c.froude) speeds.push_back(f * std::sqrt(c.g_m_s2 * c.lpp_m));
@@ -130,22 +160,25 @@ int run_solve(const SolveArgs& a) {
   coef << "# driftstrip 3D added mass and damping, travel axes, about the origin (midship, waterline); SI; docs/conventions.md\n"
        << "drift_deg,froude,speed_m_s,omega_e_rad_s,mode_i,mode_j,added_mass,damping\n";
 
-  const double B = h0.waterline_breadth_m, L = c.lpp_m, rgA = c.rho_kg_m3 * c.g_m_s2;
+  const double B = breadth, L = c.lpp_m, rgA = c.rho_kg_m3 * c.g_m_s2;
   const double force_scale[5] = {rgA * L * B, rgA * L * B, rgA * L * B * B, rgA * L * L * B, rgA * L * L * B};
   nlohmann::json summary;
   summary["conventions"] = "docs/conventions.md";
   summary["case"] = c.case_path;
-  summary["mesh"] = c.mesh_path;
+  summary["hull"] = c.mesh_path.empty() ? c.offsets_path : c.mesh_path;
   summary["hydrostatics"] = {{"draft_m", c.draft_m},
-                             {"volume_m3", h0.volume_m3},
-                             {"displacement_t", h0.displacement_t},
-                             {"center_of_buoyancy_m", {h0.center_of_buoyancy_m.x(), h0.center_of_buoyancy_m.y(), h0.center_of_buoyancy_m.z()}},
-                             {"waterplane_area_m2", h0.waterplane_area_m2},
-                             {"center_of_flotation_m", {h0.center_of_flotation_m.x(), h0.center_of_flotation_m.y()}},
-                             {"bm_transverse_m", h0.bm_transverse_m},
-                             {"bm_longitudinal_m", h0.bm_longitudinal_m},
+                             {"volume_m3", volume},
+                             {"displacement_t", c.rho_kg_m3 * volume / 1000},
+                             {"center_of_buoyancy_m_from_waterline", {cob.x(), cob.y(), cob.z()}},
+                             {"waterplane_area_m2", hd.waterplane_area_m2},
+                             {"center_of_flotation_m", {hd.int_x_dA_m3 / hd.waterplane_area_m2, hd.int_y_dA_m3 / hd.waterplane_area_m2}},
                              {"gm_transverse_m", gm},
-                             {"block_coefficient", h0.block_coefficient}};
+                             {"from", h0 ? "mesh" : "offset table stations"}};
+  if (h0) {
+    summary["hydrostatics"]["bm_transverse_m"] = h0->bm_transverse_m;
+    summary["hydrostatics"]["bm_longitudinal_m"] = h0->bm_longitudinal_m;
+    summary["hydrostatics"]["block_coefficient"] = h0->block_coefficient;
+  }
   summary["mass"] = {{"mass_kg", mh.mass_kg},
                      {"cog_m_hull_frame_from_waterline", {mh.cog_m.x(), mh.cog_m.y(), mh.cog_m.z()}},
                      {"kg_m", c.kg_m},
@@ -158,7 +191,7 @@ int run_solve(const SolveArgs& a) {
                        {"spacing", c.spacing},
                        {"irregular_frequency_removal", c.irregular_frequency_removal},
                        {"roll_critical_fraction", c.roll_critical_fraction},
-                       {"drift_deg", c.drift_deg},
+                       {"drift_deg", drift_deg},
                        {"heading_deg", c.heading_deg},
                        {"speed_m_s", speeds},
                        {"omega_rad_s", omegas}};
@@ -166,13 +199,13 @@ int run_solve(const SolveArgs& a) {
 
   // results[(beta, heading, speed)] -> per omega
   std::map<std::tuple<double, double, double>, std::vector<ConditionResult>> results;
-  const long total = static_cast<long>(c.drift_deg.size() * c.heading_deg.size() * speeds.size() * omegas.size());
+  const long total = static_cast<long>(drift_deg.size() * c.heading_deg.size() * speeds.size() * omegas.size());
   Progress progress(total, "solve");
   long done = 0, skipped = 0;
   std::vector<OffsetTable> tables;
   std::vector<std::string> table_labels;
   if (c.offsets) fs::create_directories(tmp / "offsets");
-  for (double beta_deg : c.drift_deg) {
+  for (double beta_deg : drift_deg) {
     const double beta = beta_deg * M_PI / 180.0;
     ProblemOptions po;
     po.stations = c.stations;
@@ -184,7 +217,7 @@ int run_solve(const SolveArgs& a) {
     po.roll_critical_fraction = c.roll_critical_fraction;
     po.lpp_m = c.lpp_m;
     po.source = c.mesh_path;
-    SeakeepingProblem p = make_problem(mesh, zw, beta_deg, mh, po);
+    SeakeepingProblem p = table ? make_problem(*table, mh, po) : make_problem(mesh, zw, beta_deg, mh, po);
     for (const auto& n : p.table.notes) fmt::print(stderr, "note: drift {} deg: {}\n", beta_deg, n);
     if (c.offsets) {
       const std::string name = fmt::format("offsets/beta_{:g}.off", beta_deg);
@@ -245,7 +278,7 @@ int run_solve(const SolveArgs& a) {
       }
     // Hull-frame mass and restoring: the natural periods are the ship's own.
     const Matrix5d M = rigid_body_mass_matrix(mh);
-    const Matrix5d C = hydrostatic_restoring(hydrostatic_data(h0, c.rho_kg_m3, c.g_m_s2), mh);
+    const Matrix5d C = hydrostatic_restoring(hd, mh);
     nlohmann::json d;
     d["drift_deg"] = beta_deg;
     d["stations"] = solver.stations().size();
@@ -280,7 +313,7 @@ int run_solve(const SolveArgs& a) {
             plot.x_label = "wave length / Lpp";
             plot.y_label = kind == 0 ? (j < 2 ? fmt::format("{} / A", kModes[j]) : fmt::format("{} / kA", kModes[j]))
                                      : fmt::format("|F_{}| nondimensional (excitation.csv)", kModes[j]);
-            for (double beta_deg : c.drift_deg) {
+            for (double beta_deg : drift_deg) {
               PlotSeries s;
               s.label = fmt::format("beta = {:g} deg", beta_deg);
               for (const auto& r : results[{beta_deg, chi, speed}]) {
@@ -301,7 +334,7 @@ int run_solve(const SolveArgs& a) {
   if (fs::exists(out)) fs::remove_all(out);
   fs::rename(tmp, out);
   cleanup.keep = true;
-  fmt::print(stderr, "solved {} waves ({} skipped) for {} drift angles; results in {}\n", done - skipped, skipped, c.drift_deg.size(), a.output);
+  fmt::print(stderr, "solved {} waves ({} skipped) for {} drift angles; results in {}\n", done - skipped, skipped, drift_deg.size(), a.output);
   return kExitOk;
 }
 

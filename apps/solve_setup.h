@@ -5,6 +5,7 @@
 /// mass and the restoring data in the travel frame. Shared by `driftstrip solve` and the tests.
 #include "geometry/slicing.h"
 #include "solver/seakeeping.h"
+#include "solver/station_hydrostatics.h"
 
 namespace driftstrip::app {
 
@@ -26,5 +27,19 @@ struct ProblemOptions {
 /// @param[in] opt stations, panels, fluid
 SeakeepingProblem make_problem(const TriangleMesh& mesh, double waterline_z_m, double drift_deg, const MassProperties& mass_hull,
                                const ProblemOptions& opt);
+
+/// The same for a hull given by an offset table (cut at its own drift angle): the waterplane and
+/// volume come from the stations (midpoint rule, station_hydrostatics.h).
+/// @param[in] table offset table, travel frame
+/// @param[in] mass_hull mass properties in hull axes about (0, 0, waterline)
+/// @param[in] opt panels, fluid (stations and spacing are the table's)
+SeakeepingProblem make_problem(const OffsetTable& table, const MassProperties& mass_hull, const ProblemOptions& opt);
+
+/// Waterplane and volume data of an offset table in hull axes (the table's travel-frame moments
+/// turned back by its drift angle).
+HydrostaticData table_hydrostatics_hull(const OffsetTable& table, double rho_kg_m3, double g_m_s2);
+
+/// Turn waterplane and volume data by psi about z (moments as vectors and tensors).
+HydrostaticData rotate_hydrostatic_data(const HydrostaticData& h, double psi_rad);
 
 }  // namespace driftstrip::app

@@ -138,6 +138,62 @@ TEST(Cli, SolveWritesTheDocumentedOutputs) {
   }
 }
 
+TEST(Cli, SolveFromAnOffsetTableMatchesTheMeshSolve) {
+  // The user's path mesh -> offsets -> solve: the hydrostatics then come from the stations
+  // (midpoint rule), so the results agree with the mesh solve to the station discretisation
+  // (24 stations on this pointed Wigley hull: about 1 %; with 8 stations it is 3-6 %).
+  const std::string dir = ::testing::TempDir();
+  const std::string off = dir + "/w3_beta5.off";
+  ASSERT_EQ(run("offsets " + std::string(DRIFTSTRIP_SOURCE_DIR) + "/meshes/wigley3.stl --draft 0.1875 --drift 5 --stations 24 -o " + off).status, 0);
+  const std::string from_mesh = write_case("m5.toml", "froude = [0.2]", "froude = [0.2]\ndrift_deg = [5]");
+  {
+    std::ifstream in(from_mesh);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    std::string t = ss.str();
+    t.replace(t.find("stations = 8"), 12, "stations = 24");
+    std::ofstream(from_mesh) << t;
+  }
+  const std::string mesh_line = "mesh = \"" + std::string(DRIFTSTRIP_SOURCE_DIR) + "/meshes/wigley3.stl\"";
+  const std::string from_off = write_case("o5.toml", mesh_line, "offsets = \"" + off + "\"");
+  {  // the same drift angle as the table
+    std::ifstream in(from_off);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    std::string t = ss.str();
+    t.replace(t.find("froude = [0.2]"), 14, "froude = [0.2]\ndrift_deg = [5]");
+    std::ofstream(from_off) << t;
+  }
+  ASSERT_EQ(run("solve " + from_mesh + " -o " + dir + "/sm").status, 0);
+  const RunResult r = run("solve " + from_off + " -o " + dir + "/so");
+  ASSERT_EQ(r.status, 0) << r.out;
+  auto heave = [](const std::string& path) {
+    std::ifstream in(path);
+    std::string line;
+    std::vector<double> v;
+    while (std::getline(in, line))
+      if (line.find(",hull,heave,") != std::string::npos) v.push_back(std::stod(line.substr(line.rfind(',') + 1)));
+    return v;
+  };
+  const auto a = heave(dir + "/sm/raos.csv"), b = heave(dir + "/so/raos.csv");
+  ASSERT_EQ(a.size(), b.size());
+  ASSERT_FALSE(a.empty());
+  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_NEAR(b[i], a[i], 0.01 * std::max(a[i], 0.1)) << i;
+  // a case asking for another drift angle than the table's is refused
+  const std::string other = write_case("o10.toml", mesh_line, "offsets = \"" + off + "\"");
+  {
+    std::ifstream in(other);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    std::string t = ss.str();
+    t.replace(t.find("froude = [0.2]"), 14, "froude = [0.2]\ndrift_deg = [10]");
+    std::ofstream(other) << t;
+  }
+  const RunResult bad = run("solve " + other + " -o " + dir + "/sx");
+  EXPECT_EQ(bad.status, 2) << bad.out;
+  EXPECT_NE(bad.out.find("cut at 5 deg"), std::string::npos) << bad.out;
+}
+
 TEST(Cli, BadCaseFilesNameTheKeyAndLeaveNoOutput) {
   struct Bad {
     std::string from, to, expect;
