@@ -21,8 +21,10 @@ class Section {
   [[noreturn]] void fail(const std::string& key, const std::string& what) const {
     std::string where = file_;
     if (t_) {
-      if (const toml::node* n = t_->get(key)) where += ":" + std::to_string(n->source().begin.line);
-      else where += ":" + std::to_string(t_->source().begin.line);
+      if (const toml::node* n = t_->get(key))
+        where += ":" + std::to_string(n->source().begin.line);
+      else
+        where += ":" + std::to_string(t_->source().begin.line);
     }
     throw InputError(where + ": [" + name_ + "] " + key + ": " + what);
   }
@@ -36,9 +38,12 @@ class Section {
     const toml::node* n = node(key);
     if (!n) return std::nullopt;
     double v;
-    if (auto i = n->as_integer()) v = static_cast<double>(i->get());
-    else if (auto f = n->as_floating_point()) v = f->get();
-    else fail(key, "expected a number");
+    if (auto i = n->as_integer())
+      v = static_cast<double>(i->get());
+    else if (auto f = n->as_floating_point())
+      v = f->get();
+    else
+      fail(key, "expected a number");
     if (!std::isfinite(v)) fail(key, "expected a finite number");
     return v;
   }
@@ -79,9 +84,12 @@ class Section {
     if (!n) return std::nullopt;
     std::vector<double> out;
     auto take = [&](const toml::node& e) {
-      if (auto i = e.as_integer()) out.push_back(static_cast<double>(i->get()));
-      else if (auto f = e.as_floating_point()) out.push_back(f->get());
-      else fail(key, "expected numbers");
+      if (auto i = e.as_integer())
+        out.push_back(static_cast<double>(i->get()));
+      else if (auto f = e.as_floating_point())
+        out.push_back(f->get());
+      else
+        fail(key, "expected numbers");
       if (!std::isfinite(out.back())) fail(key, "expected finite numbers");
     };
     if (auto a = n->as_array()) {
@@ -180,12 +188,14 @@ SolveCase parse_case(const std::string& text, const std::string& path, bool chec
     if (!r) s.fail("radius_of_gyration_m", "missing: { roll = kxx, pitch = kyy, yaw = kzz } in metres");
     Section rs(r, "mass.radius_of_gyration_m", path);
     rs.set_hint("roll, pitch, yaw");
-    c.radius_of_gyration_m = Eigen::Vector3d(rs.positive("roll", "kxx (m)"), rs.positive("pitch", "kyy (m)"), rs.positive("yaw", "kzz (m)"));
+    c.radius_of_gyration_m =
+        Eigen::Vector3d(rs.positive("roll", "kxx (m)"), rs.positive("pitch", "kyy (m)"), rs.positive("yaw", "kzz (m)"));
     rs.no_unknown_keys();
     if (const toml::table* p = s.table("products_of_inertia_kg_m2")) {
       Section ps(p, "mass.products_of_inertia_kg_m2", path);
       ps.set_hint("xy, xz, yz");
-      c.products_of_inertia_kg_m2 = Eigen::Vector3d(ps.number("xy").value_or(0), ps.number("xz").value_or(0), ps.number("yz").value_or(0));
+      c.products_of_inertia_kg_m2 =
+          Eigen::Vector3d(ps.number("xy").value_or(0), ps.number("xz").value_or(0), ps.number("yz").value_or(0));
       ps.no_unknown_keys();
     }
     s.no_unknown_keys();
@@ -220,7 +230,8 @@ SolveCase parse_case(const std::string& text, const std::string& path, bool chec
   }
   {
     Section s(table_of("conditions"), "conditions", path);
-    if (!s.present()) throw InputError(path + ": missing table [conditions] with froude (or speed_kn), heading_deg and wave lengths");
+    if (!s.present())
+      throw InputError(path + ": missing table [conditions] with froude (or speed_kn), heading_deg and wave lengths");
     s.set_hint("froude, speed_kn, drift_deg, heading_deg, wavelength_over_lpp, omega_rad_s");
     const auto fr = s.numbers("froude"), kn = s.numbers("speed_kn");
     if (fr.has_value() == kn.has_value()) s.fail("froude", "give exactly one of froude = [...] and speed_kn = [...]");
@@ -236,12 +247,14 @@ SolveCase parse_case(const std::string& text, const std::string& path, bool chec
     if (auto v = s.numbers("heading_deg")) c.heading_deg = *v;
     const toml::node* wl = s.node("wavelength_over_lpp");
     const auto om = s.numbers("omega_rad_s");
-    if ((wl != nullptr) == om.has_value()) s.fail("wavelength_over_lpp", "give exactly one of wavelength_over_lpp = { from, to, count } and omega_rad_s = [...]");
+    if ((wl != nullptr) == om.has_value())
+      s.fail("wavelength_over_lpp", "give exactly one of wavelength_over_lpp = { from, to, count } and omega_rad_s = [...]");
     if (wl) {
       if (const toml::table* t = wl->as_table()) {
         Section ws(t, "conditions.wavelength_over_lpp", path);
         ws.set_hint("from, to, count");
-        const double from = ws.positive("from", "shortest wave length / Lpp"), to = ws.positive("to", "longest wave length / Lpp");
+        const double from = ws.positive("from", "shortest wave length / Lpp"),
+                     to = ws.positive("to", "longest wave length / Lpp");
         const auto n = ws.integer("count");
         if (!n || *n < 1 || *n > 10000) ws.fail("count", "a whole number from 1 to 10000");
         if (*n > 1 && !(to > from)) ws.fail("to", "must be larger than from");

@@ -14,18 +14,18 @@ namespace driftstrip::app {
 struct SolveCase {
   std::string case_path;
   // [hull]
-  std::string mesh_path;                 ///< either a mesh ...
-  std::string offsets_path;              ///< ... or a native offset file (drift 0 only)
+  std::string mesh_path;     ///< either a mesh ...
+  std::string offsets_path;  ///< ... or a native offset file (drift 0 only)
   double draft_m = 0;
   double lpp_m = 0;
   std::string units = "m", up = "z";
   Eigen::Vector3d translate_m{0, 0, 0};
   // [mass]
-  double kg_m = 0;                       ///< centre of gravity above the baseline
-  std::optional<double> lcg_m;           ///< design frame; default: the LCB
-  Eigen::Vector3d radius_of_gyration_m{0, 0, 0};   ///< roll, pitch, yaw
+  double kg_m = 0;                                     ///< centre of gravity above the baseline
+  std::optional<double> lcg_m;                         ///< design frame; default: the LCB
+  Eigen::Vector3d radius_of_gyration_m{0, 0, 0};       ///< roll, pitch, yaw
   Eigen::Vector3d products_of_inertia_kg_m2{0, 0, 0};  ///< Ixy, Ixz, Iyz about G, hull axes
-  std::optional<double> mass_kg;         ///< default rho * volume
+  std::optional<double> mass_kg;                       ///< default rho * volume
   // [environment]
   double rho_kg_m3 = 1025.0, g_m_s2 = 9.81;
   // [sections]
@@ -36,15 +36,15 @@ struct SolveCase {
   // [damping]
   double roll_critical_fraction = 0.05;
   // [conditions]
-  std::vector<double> froude;            ///< or from speed_kn
+  std::vector<double> froude;  ///< or from speed_kn
   std::vector<double> speed_kn;
   std::vector<double> drift_deg{0.0};
   std::vector<double> heading_deg{180.0};
-  std::vector<double> wavelength_over_lpp;   ///< either these ...
-  std::vector<double> omega_rad_s;           ///< ... or these
+  std::vector<double> wavelength_over_lpp;  ///< either these ...
+  std::vector<double> omega_rad_s;          ///< ... or these
   // [output]
   bool plots = true;
-  bool offsets = true;                   ///< write the offset table and body plan per drift angle
+  bool offsets = true;  ///< write the offset table and body plan per drift angle
 };
 
 /// Read and validate a case file.

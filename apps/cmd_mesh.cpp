@@ -60,18 +60,19 @@ int run_check(const CheckArgs& a) {
     const auto& bb = r.bounding_box;
     fmt::print("mesh            {}\n", a.mesh);
     fmt::print("triangles       {} ({} vertices after welding {} file vertices)\n", r.triangles, r.vertices, lm.raw_vertices);
-    fmt::print("bounding box    x {:.4f} .. {:.4f}  y {:.4f} .. {:.4f}  z {:.4f} .. {:.4f} m\n", bb[0].x(), bb[1].x(),
-               bb[0].y(), bb[1].y(), bb[0].z(), bb[1].z());
+    fmt::print("bounding box    x {:.4f} .. {:.4f}  y {:.4f} .. {:.4f}  z {:.4f} .. {:.4f} m\n", bb[0].x(), bb[1].x(), bb[0].y(),
+               bb[1].y(), bb[0].z(), bb[1].z());
     fmt::print("components      {}\n", r.connected_components);
     fmt::print("border edges    {}{}\n", r.border_edges,
                r.border_edges ? fmt::format(" (lowest at z = {:.4f} m)", r.border_z_min_m) : std::string(" (closed)"));
     fmt::print("non-manifold    {} edges\n", r.non_manifold_edges);
     fmt::print("orientation     {}\n", r.inconsistent_edges ? fmt::format("inconsistent on {} edges", r.inconsistent_edges)
-                                       : r.inverted       ? std::string("inward (flipped)")
-                                                          : std::string("outward"));
+                                       : r.inverted         ? std::string("inward (flipped)")
+                                                            : std::string("outward"));
     fmt::print("degenerate      {} faces\n", r.degenerate_faces);
     fmt::print("duplicates      {} faces\n", r.duplicate_faces);
-    fmt::print("self-intersect  {}\n", r.self_intersections < 0 ? std::string("not tested") : std::to_string(r.self_intersections) + " face pairs");
+    fmt::print("self-intersect  {}\n",
+               r.self_intersections < 0 ? std::string("not tested") : std::to_string(r.self_intersections) + " face pairs");
     fmt::print("volume          {:.6g} m^3 enclosed\n", r.signed_volume_m3);
     for (const auto& w : r.warnings) fmt::print(stderr, "warning: {}\n", w);
     for (const auto& e : r.errors) fmt::print(stderr, "error: {}\n", e);
@@ -114,29 +115,30 @@ int run_hydrostatics(const HydroArgs& a) {
   }
   const Hydrostatics h = compute_hydrostatics(lm.mesh, zw, opt);
   if (a.json) {
-    nlohmann::json j = {{"file", a.mesh},
-                        {"conventions", "docs/conventions.md (mesh frame: x forward, y to port, z up; metres)"},
-                        {"waterline_z_m", h.waterline_z_m},
-                        {"draft_m", h.draft_m},
-                        {"rho_kg_m3", h.rho_kg_m3},
-                        {"volume_m3", h.volume_m3},
-                        {"displacement_t", h.displacement_t},
-                        {"center_of_buoyancy_m", {h.center_of_buoyancy_m.x(), h.center_of_buoyancy_m.y(), h.center_of_buoyancy_m.z()}},
-                        {"kb_m", h.center_of_buoyancy_m.z() - r.bounding_box[0].z()},
-                        {"waterplane_area_m2", h.waterplane_area_m2},
-                        {"center_of_flotation_m", {h.center_of_flotation_m.x(), h.center_of_flotation_m.y()}},
-                        {"bm_transverse_m", h.bm_transverse_m},
-                        {"bm_longitudinal_m", h.bm_longitudinal_m},
-                        {"km_transverse_m", h.km_transverse_m},
-                        {"km_longitudinal_m", h.km_longitudinal_m},
-                        {"block_coefficient", h.block_coefficient},
-                        {"midship_coefficient", h.midship_coefficient},
-                        {"waterplane_coefficient", h.waterplane_coefficient},
-                        {"prismatic_coefficient", h.prismatic_coefficient},
-                        {"reference_length_m", h.reference_length_m},
-                        {"waterline_length_m", h.waterline_length_m},
-                        {"waterline_breadth_m", h.waterline_breadth_m},
-                        {"wetted_surface_m2", h.wetted_surface_m2}};
+    nlohmann::json j = {
+        {"file", a.mesh},
+        {"conventions", "docs/conventions.md (mesh frame: x forward, y to port, z up; metres)"},
+        {"waterline_z_m", h.waterline_z_m},
+        {"draft_m", h.draft_m},
+        {"rho_kg_m3", h.rho_kg_m3},
+        {"volume_m3", h.volume_m3},
+        {"displacement_t", h.displacement_t},
+        {"center_of_buoyancy_m", {h.center_of_buoyancy_m.x(), h.center_of_buoyancy_m.y(), h.center_of_buoyancy_m.z()}},
+        {"kb_m", h.center_of_buoyancy_m.z() - r.bounding_box[0].z()},
+        {"waterplane_area_m2", h.waterplane_area_m2},
+        {"center_of_flotation_m", {h.center_of_flotation_m.x(), h.center_of_flotation_m.y()}},
+        {"bm_transverse_m", h.bm_transverse_m},
+        {"bm_longitudinal_m", h.bm_longitudinal_m},
+        {"km_transverse_m", h.km_transverse_m},
+        {"km_longitudinal_m", h.km_longitudinal_m},
+        {"block_coefficient", h.block_coefficient},
+        {"midship_coefficient", h.midship_coefficient},
+        {"waterplane_coefficient", h.waterplane_coefficient},
+        {"prismatic_coefficient", h.prismatic_coefficient},
+        {"reference_length_m", h.reference_length_m},
+        {"waterline_length_m", h.waterline_length_m},
+        {"waterline_breadth_m", h.waterline_breadth_m},
+        {"wetted_surface_m2", h.wetted_surface_m2}};
     std::cout << j.dump(2) << "\n";
     return kExitOk;
   }
@@ -151,7 +153,8 @@ int run_hydrostatics(const HydroArgs& a) {
   fmt::print("  centre of flotation  x {:.4f}  y {:.4f} m\n", h.center_of_flotation_m.x(), h.center_of_flotation_m.y());
   fmt::print("  BM transverse        {:12.4f} m    KM {:.4f} m\n", h.bm_transverse_m, h.km_transverse_m);
   fmt::print("  BM longitudinal      {:12.4f} m    KM {:.4f} m\n", h.bm_longitudinal_m, h.km_longitudinal_m);
-  fmt::print("  waterline length     {:12.4f} m    (x {:.4f} .. {:.4f})\n", h.waterline_length_m, h.waterline_x_min_m, h.waterline_x_max_m);
+  fmt::print("  waterline length     {:12.4f} m    (x {:.4f} .. {:.4f})\n", h.waterline_length_m, h.waterline_x_min_m,
+             h.waterline_x_max_m);
   fmt::print("  waterline breadth    {:12.4f} m\n", h.waterline_breadth_m);
   fmt::print("  wetted surface       {:12.2f} m^2\n", h.wetted_surface_m2);
   fmt::print("  coefficients on L = {:.4f} m ({}):  Cb {:.4f}  Cm {:.4f}  Cw {:.4f}  Cp {:.4f}\n", h.reference_length_m,
@@ -201,8 +204,9 @@ int run_wigley(const WigleyArgs& a) {
   }
   TriangleMesh mesh = wigley_mesh(h, a.stations, a.points);
   write_file_atomic(a.output, mesh_to_string(mesh, mesh_format_from_path(a.output), "wigley"));
-  fmt::print("Wigley {} (L {} m, B {} m, T {} m, alpha {}, c {}) -> {} ({} triangles)\n", a.classic ? "classic" : std::to_string(a.model),
-             h.length_m, h.beam_m, h.draft_m, h.alpha, h.c, a.output, mesh.faces.size());
+  fmt::print("Wigley {} (L {} m, B {} m, T {} m, alpha {}, c {}) -> {} ({} triangles)\n",
+             a.classic ? "classic" : std::to_string(a.model), h.length_m, h.beam_m, h.draft_m, h.alpha, h.c, a.output,
+             mesh.faces.size());
   return kExitOk;
 }
 

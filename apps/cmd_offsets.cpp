@@ -47,9 +47,12 @@ int run_offsets(const OffsetsArgs& a) {
   for (const auto& n : t.notes) fmt::print(stderr, "note: {}\n", n);
   std::string text;
   std::vector<std::string> warnings;
-  if (a.format == "native") text = offset_table_to_text(t);
-  else if (a.format == "csv") text = offset_table_to_csv(t);
-  else text = offset_table_to_pdstrip(t, &warnings);
+  if (a.format == "native")
+    text = offset_table_to_text(t);
+  else if (a.format == "csv")
+    text = offset_table_to_csv(t);
+  else
+    text = offset_table_to_pdstrip(t, &warnings);
   for (const auto& w : warnings) fmt::print(stderr, "warning: {}\n", w);
   if (a.format == "pdstrip") fmt::print(stderr, "note: z is measured from the waterline: set zwl = 0 in pdstrip.inp\n");
   if (a.table) std::cout << offset_table_to_half_breadth_table(t, a.waterlines);

@@ -50,7 +50,8 @@ SectionGeometry build_geometry(const SectionArgs& a, std::string& what) {
     return g;
   }
   if (!a.rectangle.empty()) {
-    if (a.rectangle.size() != 2 || !(a.rectangle[0] > 0) || !(a.rectangle[1] > 0)) throw InputError("--rectangle takes B T, both positive");
+    if (a.rectangle.size() != 2 || !(a.rectangle[0] > 0) || !(a.rectangle[1] > 0))
+      throw InputError("--rectangle takes B T, both positive");
     const double B = a.rectangle[0], T = a.rectangle[1];
     SectionPiece p;
     p.points = {{-B / 2, 0}, {-B / 2, -T}, {B / 2, -T}, {B / 2, 0}};
@@ -69,7 +70,8 @@ SectionGeometry build_geometry(const SectionArgs& a, std::string& what) {
   int skipped = 0;
   g = station_geometry(t.stations[a.station - 1], a.panels, &skipped);
   if (skipped) fmt::print(stderr, "warning: {} submerged pieces of station {} are left out\n", skipped, a.station);
-  what = fmt::format("{} station {} (x = {} m, drift {} deg), {} panels", a.offsets, a.station, t.stations[a.station - 1].x_m, t.drift_deg, a.panels);
+  what = fmt::format("{} station {} (x = {} m, drift {} deg), {} panels", a.offsets, a.station, t.stations[a.station - 1].x_m,
+                     t.drift_deg, a.panels);
   return g;
 }
 
@@ -94,7 +96,8 @@ int run_section(const SectionArgs& a) {
     << "; docs/conventions.md\n";
   o << "omega_rad_s,mode_i,mode_j,added_mass,damping\n";
   std::ostringstream x;
-  x << "# sectional exciting force per unit wave amplitude (N/m per m; roll N m/m per m), beam seas; phase lead on the crest at y = 0\n";
+  x << "# sectional exciting force per unit wave amplitude (N/m per m; roll N m/m per m), beam seas; phase lead on the crest at "
+       "y = 0\n";
   x << "omega_rad_s,heading_deg,mode,froude_krylov_re,froude_krylov_im,diffraction_re,diffraction_im,amplitude,phase_deg\n";
   for (double w : a.omega) {
     const RadiationSolution r = solve_radiation(geom, w, opt);
@@ -110,15 +113,17 @@ int run_section(const SectionArgs& a) {
         throw InputError("--excitation-heading: a 2D section takes beam seas, 90 (waves to port) or 270 (to starboard)");
       const SectionExcitation e = solve_beam_diffraction(geom, w, std::abs(hm - 90) < 1e-9 ? +1 : -1, opt);
       for (int j = 0; j < 3; ++j)
-        x << fmt::format("{:.10g},{:g},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}\n", w, hm, modes[j], e.froude_krylov(j).real(),
-                         e.froude_krylov(j).imag(), e.diffraction(j).real(), e.diffraction(j).imag(), std::abs(e.total(j)),
-                         std::arg(e.total(j)) * 180 / M_PI);
+        x << fmt::format("{:.10g},{:g},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}\n", w, hm, modes[j],
+                         e.froude_krylov(j).real(), e.froude_krylov(j).imag(), e.diffraction(j).real(), e.diffraction(j).imag(),
+                         std::abs(e.total(j)), std::arg(e.total(j)) * 180 / M_PI);
     }
   }
   std::string text = o.str();
   if (!a.excitation_heading.empty()) text += "\n" + x.str();
-  if (a.output.empty()) std::cout << text;
-  else write_file_atomic(a.output, text);
+  if (a.output.empty())
+    std::cout << text;
+  else
+    write_file_atomic(a.output, text);
   return kExitOk;
 }
 

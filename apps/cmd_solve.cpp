@@ -95,12 +95,13 @@ int run_solve(const SolveArgs& a) {
     table = parse_offset_table(read_file(c.offsets_path), c.offsets_path);
     if (drift_deg.size() != 1 || drift_deg[0] != table->drift_deg) {
       if (!(drift_deg.size() == 1 && drift_deg[0] == 0.0))  // 0 is the default: take the table's
-        throw InputError(c.case_path + ": [conditions] drift_deg: the offset table " + c.offsets_path + " is cut at " + g17(table->drift_deg) +
-                         " deg; give drift_deg = [" + g17(table->drift_deg) + "] or a mesh");
+        throw InputError(c.case_path + ": [conditions] drift_deg: the offset table " + c.offsets_path + " is cut at " +
+                         g17(table->drift_deg) + " deg; give drift_deg = [" + g17(table->drift_deg) + "] or a mesh");
       drift_deg = {table->drift_deg};
     }
     if (std::abs(table->draft_m - c.draft_m) > 1e-6 * c.draft_m)
-      throw InputError(c.case_path + ": [hull] draft_m = " + g17(c.draft_m) + " m, but the offset table is cut at " + g17(table->draft_m) + " m");
+      throw InputError(c.case_path + ": [hull] draft_m = " + g17(c.draft_m) + " m, but the offset table is cut at " +
+                       g17(table->draft_m) + " m");
     hd = table_hydrostatics_hull(*table, c.rho_kg_m3, c.g_m_s2);
     for (const auto& st : table->stations) {
       const auto hb = half_breadths(st, 0.0);
@@ -124,7 +125,7 @@ int run_solve(const SolveArgs& a) {
   }
   const double volume = hd.volume_m3;
   const Eigen::Vector3d cob = hd.centre_of_buoyancy_m;  // hull frame, z from the waterline
-  const double z_g = c.kg_m - c.draft_m;                 // centre of gravity from the waterline
+  const double z_g = c.kg_m - c.draft_m;                // centre of gravity from the waterline
   // GM_T = int y^2 dA / V + z_B - z_G about the centreline (C44 / (rho g V) for m = rho V).
   const double gm = (hd.int_y2_dA_m4 - hd.int_y_dA_m3 * hd.int_y_dA_m3 / hd.waterplane_area_m2) / volume + cob.z() - z_g;
   if (!(gm > 0))
@@ -140,8 +141,10 @@ int run_solve(const SolveArgs& a) {
   mh.inertia_about_cog_kg_m2(0, 2) = mh.inertia_about_cog_kg_m2(2, 0) = -c.products_of_inertia_kg_m2.y();
   mh.inertia_about_cog_kg_m2(1, 2) = mh.inertia_about_cog_kg_m2(2, 1) = -c.products_of_inertia_kg_m2.z();
   if (std::abs(mh.cog_m.x() - cob.x()) > 0.005 * c.lpp_m)
-    fmt::print(stderr, "warning: LCG {:.3f} m differs from the LCB {:.3f} m: the ship would trim; the motions are linearised about even keel\n",
-               mh.cog_m.x(), cob.x());
+    fmt::print(
+        stderr,
+        "warning: LCG {:.3f} m differs from the LCB {:.3f} m: the ship would trim; the motions are linearised about even keel\n",
+        mh.cog_m.x(), cob.x());
 
   std::vector<double> speeds;
   for (double f : c.froude) speeds.push_back(f * std::sqrt(c.g_m_s2 * c.lpp_m));
@@ -166,14 +169,15 @@ int run_solve(const SolveArgs& a) {
   summary["conventions"] = "docs/conventions.md";
   summary["case"] = c.case_path;
   summary["hull"] = c.mesh_path.empty() ? c.offsets_path : c.mesh_path;
-  summary["hydrostatics"] = {{"draft_m", c.draft_m},
-                             {"volume_m3", volume},
-                             {"displacement_t", c.rho_kg_m3 * volume / 1000},
-                             {"center_of_buoyancy_m_from_waterline", {cob.x(), cob.y(), cob.z()}},
-                             {"waterplane_area_m2", hd.waterplane_area_m2},
-                             {"center_of_flotation_m", {hd.int_x_dA_m3 / hd.waterplane_area_m2, hd.int_y_dA_m3 / hd.waterplane_area_m2}},
-                             {"gm_transverse_m", gm},
-                             {"from", h0 ? "mesh" : "offset table stations"}};
+  summary["hydrostatics"] = {
+      {"draft_m", c.draft_m},
+      {"volume_m3", volume},
+      {"displacement_t", c.rho_kg_m3 * volume / 1000},
+      {"center_of_buoyancy_m_from_waterline", {cob.x(), cob.y(), cob.z()}},
+      {"waterplane_area_m2", hd.waterplane_area_m2},
+      {"center_of_flotation_m", {hd.int_x_dA_m3 / hd.waterplane_area_m2, hd.int_y_dA_m3 / hd.waterplane_area_m2}},
+      {"gm_transverse_m", gm},
+      {"from", h0 ? "mesh" : "offset table stations"}};
   if (h0) {
     summary["hydrostatics"]["bm_transverse_m"] = h0->bm_transverse_m;
     summary["hydrostatics"]["bm_longitudinal_m"] = h0->bm_longitudinal_m;
@@ -227,15 +231,15 @@ int run_solve(const SolveArgs& a) {
     }
     SeakeepingSolver solver(std::move(p));
     if (solver.skipped_submerged_pieces() > 0)
-      fmt::print(stderr, "warning: drift {} deg: {} fully submerged section pieces (bulb, dome) are left out of the section solver\n",
+      fmt::print(stderr,
+                 "warning: drift {} deg: {} fully submerged section pieces (bulb, dome) are left out of the section solver\n",
                  beta_deg, solver.skipped_submerged_pieces());
     {
       // All encounter frequencies of this drift angle, solved up front on the worker threads.
       std::vector<double> we;
       for (double speed : speeds)
         for (double chi : c.heading_deg)
-          for (double w : omegas)
-            we.push_back(make_wave_condition(w, speed, chi * M_PI / 180.0, c.g_m_s2).omega_e_rad_s);
+          for (double w : omegas) we.push_back(make_wave_condition(w, speed, chi * M_PI / 180.0, c.g_m_s2).omega_e_rad_s);
       check_interrupt();
       solver.precompute(we, threads);
       check_interrupt();
@@ -250,15 +254,16 @@ int run_solve(const SolveArgs& a) {
           progress.update(++done);
           if (!r.solved) {
             ++skipped;
-            fmt::print(stderr, "note: drift {} deg, heading {} deg, Fn {:.3f}, omega {:.4f} rad/s: {}\n", beta_deg, chi, r.froude, w, r.note);
+            fmt::print(stderr, "note: drift {} deg, heading {} deg, Fn {:.3f}, omega {:.4f} rad/s: {}\n", beta_deg, chi, r.froude,
+                       w, r.note);
             list.push_back(r);
             continue;
           }
           const double kw = r.wave_number_1_m;
           auto row = [&](std::ostringstream& o, const char* frame, int j, std::complex<double> v, double nondim) {
-            o << g17(beta_deg) << "," << g17(chi) << "," << g17(r.froude) << "," << g17(speed) << "," << g17(w) << "," << g17(r.omega_e_rad_s)
-              << "," << g17(r.wavelength_over_lpp) << "," << frame << "," << kModes[j] << "," << g17(std::abs(v)) << ","
-              << g17(std::arg(v) * 180 / M_PI) << "," << g17(nondim) << "\n";
+            o << g17(beta_deg) << "," << g17(chi) << "," << g17(r.froude) << "," << g17(speed) << "," << g17(w) << ","
+              << g17(r.omega_e_rad_s) << "," << g17(r.wavelength_over_lpp) << "," << frame << "," << kModes[j] << ","
+              << g17(std::abs(v)) << "," << g17(std::arg(v) * 180 / M_PI) << "," << g17(nondim) << "\n";
           };
           for (const char* frame : {"travel", "hull"}) {
             const Vector5cd& m = frame[0] == 't' ? r.motion_travel : r.motion_hull;
@@ -271,8 +276,8 @@ int run_solve(const SolveArgs& a) {
           if (coef_done.insert({speed, r.omega_e_rad_s}).second)
             for (int i = 0; i < 5; ++i)
               for (int j = 0; j < 5; ++j)
-                coef << g17(beta_deg) << "," << g17(r.froude) << "," << g17(speed) << "," << g17(r.omega_e_rad_s) << "," << kModes[i] << ","
-                     << kModes[j] << "," << g17(r.added_mass(i, j)) << "," << g17(r.damping(i, j)) << "\n";
+                coef << g17(beta_deg) << "," << g17(r.froude) << "," << g17(speed) << "," << g17(r.omega_e_rad_s) << ","
+                     << kModes[i] << "," << kModes[j] << "," << g17(r.added_mass(i, j)) << "," << g17(r.damping(i, j)) << "\n";
           list.push_back(r);
         }
       }
@@ -296,7 +301,8 @@ int run_solve(const SolveArgs& a) {
   write_file_atomic((tmp / "raos.csv").string(), raos.str());
   write_file_atomic((tmp / "excitation.csv").string(), exc.str());
   write_file_atomic((tmp / "coefficients.csv").string(), coef.str());
-  if (c.offsets && !tables.empty()) write_file_atomic((tmp / "offsets/body_plan.svg").string(), offsets_svg(tables, table_labels));
+  if (c.offsets && !tables.empty())
+    write_file_atomic((tmp / "offsets/body_plan.svg").string(), offsets_svg(tables, table_labels));
 
   if (c.plots) {
     fs::create_directories(tmp / "plots");
@@ -305,36 +311,38 @@ int run_solve(const SolveArgs& a) {
         for (int kind = 0; kind < 2; ++kind)
           for (int j = 0; j < 5; ++j)
             for (const char* frame : {"travel", "hull"}) {
-            const bool travel = frame[0] == 't';
-            LinePlot plot;
-            const double fr = speed / std::sqrt(c.g_m_s2 * c.lpp_m);
-            const char* what = kind == 0 ? "motion" : "exciting force";
-            plot.title = fmt::format("{} {} ({} frame), heading {:g} deg, Fn {:.3f}", kModes[j], what, frame, chi, fr);
-            plot.x_label = "wave length / Lpp";
-            plot.y_label = kind == 0 ? (j < 2 ? fmt::format("{} / A", kModes[j]) : fmt::format("{} / kA", kModes[j]))
-                                     : fmt::format("|F_{}| nondimensional (excitation.csv)", kModes[j]);
-            for (double beta_deg : drift_deg) {
-              PlotSeries s;
-              s.label = fmt::format("beta = {:g} deg", beta_deg);
-              for (const auto& r : results[{beta_deg, chi, speed}]) {
-                if (!r.solved) continue;
-                s.x.push_back(r.wavelength_over_lpp);
-                const std::complex<double> v = kind == 0 ? (travel ? r.motion_travel(j) : r.motion_hull(j))
-                                                         : (travel ? r.force_travel(j) : r.force_hull(j));
-                s.y.push_back(kind == 0 ? (j < 2 ? std::abs(v) : std::abs(v) / r.wave_number_1_m) : std::abs(v) / force_scale[j]);
+              const bool travel = frame[0] == 't';
+              LinePlot plot;
+              const double fr = speed / std::sqrt(c.g_m_s2 * c.lpp_m);
+              const char* what = kind == 0 ? "motion" : "exciting force";
+              plot.title = fmt::format("{} {} ({} frame), heading {:g} deg, Fn {:.3f}", kModes[j], what, frame, chi, fr);
+              plot.x_label = "wave length / Lpp";
+              plot.y_label = kind == 0 ? (j < 2 ? fmt::format("{} / A", kModes[j]) : fmt::format("{} / kA", kModes[j]))
+                                       : fmt::format("|F_{}| nondimensional (excitation.csv)", kModes[j]);
+              for (double beta_deg : drift_deg) {
+                PlotSeries s;
+                s.label = fmt::format("beta = {:g} deg", beta_deg);
+                for (const auto& r : results[{beta_deg, chi, speed}]) {
+                  if (!r.solved) continue;
+                  s.x.push_back(r.wavelength_over_lpp);
+                  const std::complex<double> v = kind == 0 ? (travel ? r.motion_travel(j) : r.motion_hull(j))
+                                                           : (travel ? r.force_travel(j) : r.force_hull(j));
+                  s.y.push_back(kind == 0 ? (j < 2 ? std::abs(v) : std::abs(v) / r.wave_number_1_m)
+                                          : std::abs(v) / force_scale[j]);
+                }
+                plot.series.push_back(std::move(s));
               }
-              plot.series.push_back(std::move(s));
+              const std::string name = fmt::format("plots/{}_{}_heading{:g}_fn{}_{}.svg", kind == 0 ? "rao" : "force", kModes[j],
+                                                   chi, fmt_fr(fr), frame);
+              write_file_atomic((tmp / name).string(), line_plot_svg(plot));
             }
-            const std::string name =
-                fmt::format("plots/{}_{}_heading{:g}_fn{}_{}.svg", kind == 0 ? "rao" : "force", kModes[j], chi, fmt_fr(fr), frame);
-            write_file_atomic((tmp / name).string(), line_plot_svg(plot));
-          }
   }
   write_file_atomic((tmp / "summary.json").string(), summary.dump(2) + "\n");
   if (fs::exists(out)) fs::remove_all(out);
   fs::rename(tmp, out);
   cleanup.keep = true;
-  fmt::print(stderr, "solved {} waves ({} skipped) for {} drift angles; results in {}\n", done - skipped, skipped, drift_deg.size(), a.output);
+  fmt::print(stderr, "solved {} waves ({} skipped) for {} drift angles; results in {}\n", done - skipped, skipped,
+             drift_deg.size(), a.output);
   return kExitOk;
 }
 
@@ -345,7 +353,8 @@ void add_solve_command(CLI::App& app, int& exit_code) {
   auto* s = app.add_subcommand("solve", "ship motions in regular waves for every drift angle, speed, heading and wave of a case");
   s->add_option("CASE", sa->case_file, "TOML case file (docs/formats.md)")->required();
   s->add_option("-o,--output", sa->output, "output folder (replaced if it holds an earlier driftstrip result)")->required();
-  s->add_option("--threads", sa->threads, "worker threads for the section solves (0: one per core); results are identical for any number")
+  s->add_option("--threads", sa->threads,
+                "worker threads for the section solves (0: one per core); results are identical for any number")
       ->capture_default_str();
   s->callback([sa, &exit_code] { exit_code = run_solve(*sa); });
 }

@@ -11,8 +11,9 @@
 
 int main(int argc, char** argv) {
   using namespace driftstrip::app;
-  CLI::App app{"driftstrip: ship motions in waves at a drift angle (Alternative Strip Method).\n"
-               "Axes, units and sign conventions: docs/conventions.md"};
+  CLI::App app{
+      "driftstrip: ship motions in waves at a drift angle (Alternative Strip Method).\n"
+      "Axes, units and sign conventions: docs/conventions.md"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "driftstrip 0.1.0");
   int exit_code = kExitOk;

@@ -37,7 +37,8 @@ inline driftstrip::SectionGeometry trapezoid(int n) {
   }
   while (used < n) {
     int best = 0;
-    for (int e = 1; e < 3; ++e) if (rem[e] > rem[best]) best = e;
+    for (int e = 1; e < 3; ++e)
+      if (rem[e] > rem[best]) best = e;
     ++cnt[best];
     rem[best] = -1.0;
     ++used;

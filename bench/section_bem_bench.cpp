@@ -51,8 +51,8 @@ struct Assembly {
     sg.resize(rows.size() * N);
     dg.resize(rows.size() * N);
     for (std::size_t i = 0; i < rows.size(); ++i) {
-      detail::geometry_row(f, rows[i], static_cast<int>(i) < N ? static_cast<int>(i) : -1, &hl[i * m], &am[i * m],
-                           &sg[i * N], &dg[i * N]);
+      detail::geometry_row(f, rows[i], static_cast<int>(i) < N ? static_cast<int>(i) : -1, &hl[i * m], &am[i * m], &sg[i * N],
+                           &dg[i * N]);
     }
   }
   void wave(double K, detail::SplitRows& A, detail::SplitRows& S) {
@@ -61,8 +61,8 @@ struct Assembly {
     S.resize(static_cast<int>(rows.size()), N);
     for (std::size_t i = 0; i < rows.size(); ++i) {
       const int r = static_cast<int>(i);
-      detail::wave_row(f, w, rows[i], &hl[i * m], &am[i * m], &sg[i * N], &dg[i * N], S.row_re(r), S.row_im(r),
-                       A.row_re(r), A.row_im(r));
+      detail::wave_row(f, w, rows[i], &hl[i * m], &am[i * m], &sg[i * N], &dg[i * N], S.row_re(r), S.row_im(r), A.row_re(r),
+                       A.row_im(r));
       if (r < N) A.row_re(r)[r] += 3.14159265358979323846;
     }
   }

@@ -51,7 +51,8 @@ struct Sr108Case {
     const Hydrostatics h = compute_hydrostatics(mesh, 9.5);
     mass.mass_kg = 1025 * h.volume_m3;
     mass.cog_m = Eigen::Vector3d(h.center_of_buoyancy_m.x(), 0, 9.55 - 9.5);
-    mass.inertia_about_cog_kg_m2 = mass.mass_kg * Eigen::Vector3d(8.331 * 8.331, 42.0 * 42.0, 42.0 * 42.0).asDiagonal().toDenseMatrix();
+    mass.inertia_about_cog_kg_m2 =
+        mass.mass_kg * Eigen::Vector3d(8.331 * 8.331, 42.0 * 42.0, 42.0 * 42.0).asDiagonal().toDenseMatrix();
   }
 };
 
@@ -68,7 +69,8 @@ void BM_Sr108_24st_31wl_5head_1speed(benchmark::State& state) {
     SeakeepingSolver s(app::make_problem(c.mesh, 9.5, 0.0, c.mass, po));
     std::vector<double> we;
     for (double chi : {180.0, 150.0, 120.0, 90.0, 60.0})
-      for (int i = 0; i < 31; ++i) we.push_back(make_wave_condition(omega_of(0.3 + 0.09 * i), U, chi * M_PI / 180, 9.81).omega_e_rad_s);
+      for (int i = 0; i < 31; ++i)
+        we.push_back(make_wave_condition(omega_of(0.3 + 0.09 * i), U, chi * M_PI / 180, 9.81).omega_e_rad_s);
     s.precompute(we, 1);
     double sum = 0;
     for (double chi : {180.0, 150.0, 120.0, 90.0, 60.0})
@@ -93,11 +95,13 @@ void BM_Sr108DriftExample(benchmark::State& state) {
       for (double fn : {0.15, 0.275})
         for (double chi : {180.0, 90.0})
           for (int i = 0; i < 28; ++i)
-            we.push_back(make_wave_condition(omega_of(0.3 + 0.1 * i), fn * std::sqrt(9.81 * 175), chi * M_PI / 180, 9.81).omega_e_rad_s);
+            we.push_back(
+                make_wave_condition(omega_of(0.3 + 0.1 * i), fn * std::sqrt(9.81 * 175), chi * M_PI / 180, 9.81).omega_e_rad_s);
       s.precompute(we, 1);
       for (double fn : {0.15, 0.275})
         for (double chi : {180.0, 90.0})
-          for (int i = 0; i < 28; ++i) benchmark::DoNotOptimize(s.solve(fn * std::sqrt(9.81 * 175), chi, omega_of(0.3 + 0.1 * i)).solved);
+          for (int i = 0; i < 28; ++i)
+            benchmark::DoNotOptimize(s.solve(fn * std::sqrt(9.81 * 175), chi, omega_of(0.3 + 0.1 * i)).solved);
       solves += s.section_solves();
     }
     state.counters["section_solves"] = solves;

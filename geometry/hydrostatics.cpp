@@ -82,8 +82,8 @@ Hydrostatics compute_hydrostatics(const TriangleMesh& mesh, double zw, const Hyd
   if (!std::isfinite(zw)) throw InputError("the waterline height is not a finite number");
   const auto bb = bounding_box(mesh);
   if (zw <= bb[0].z())
-    throw InputError("the waterline z = " + std::to_string(zw) + " m is at or below the keel (lowest point z = " +
-                     std::to_string(bb[0].z()) + " m): give a positive draft");
+    throw InputError("the waterline z = " + std::to_string(zw) +
+                     " m is at or below the keel (lowest point z = " + std::to_string(bb[0].z()) + " m): give a positive draft");
   if (zw >= bb[1].z())
     throw InputError("the waterline z = " + std::to_string(zw) + " m is at or above the top of the hull (z = " +
                      std::to_string(bb[1].z()) + " m): the draft is above the deck");
@@ -97,9 +97,8 @@ Hydrostatics compute_hydrostatics(const TriangleMesh& mesh, double zw, const Hyd
     }
   for (const auto& [e, c] : edge_count)
     if (c == 1 && std::min(mesh.vertices[e.first].z(), mesh.vertices[e.second].z()) < zw) {
-      throw InputError("the hull has an opening below the waterline: border edge from " + fmt3(mesh.vertices[e.first]) +
-                       " to " + fmt3(mesh.vertices[e.second]) +
-                       "; close the hole (run 'driftstrip check' for the list of border edges)");
+      throw InputError("the hull has an opening below the waterline: border edge from " + fmt3(mesh.vertices[e.first]) + " to " +
+                       fmt3(mesh.vertices[e.second]) + "; close the hole (run 'driftstrip check' for the list of border edges)");
     }
 
   Moments m;

@@ -13,33 +13,33 @@ namespace driftstrip {
 
 /// Hydrostatic particulars. Positions are in the mesh (design) frame.
 struct Hydrostatics {
-  double waterline_z_m = 0;              ///< z of the waterplane in the mesh frame
-  double draft_m = 0;                    ///< waterline_z - lowest point of the hull
-  double rho_kg_m3 = 1025;               ///< water density used for the displacement
-  double volume_m3 = 0;                  ///< underwater volume
-  double displacement_t = 0;             ///< rho * volume / 1000
+  double waterline_z_m = 0;   ///< z of the waterplane in the mesh frame
+  double draft_m = 0;         ///< waterline_z - lowest point of the hull
+  double rho_kg_m3 = 1025;    ///< water density used for the displacement
+  double volume_m3 = 0;       ///< underwater volume
+  double displacement_t = 0;  ///< rho * volume / 1000
   Eigen::Vector3d center_of_buoyancy_m{0, 0, 0};
   double waterplane_area_m2 = 0;
   Eigen::Vector2d center_of_flotation_m{0, 0};  ///< (x, y)
-  double waterplane_ixx_m4 = 0;          ///< int (y - y_F)^2 dA, transverse second moment about the flotation centre
-  double waterplane_iyy_m4 = 0;          ///< int (x - x_F)^2 dA, longitudinal
-  double waterplane_ixy_m4 = 0;          ///< int (x - x_F)(y - y_F) dA, product (0 for a symmetric upright hull)
+  double waterplane_ixx_m4 = 0;                 ///< int (y - y_F)^2 dA, transverse second moment about the flotation centre
+  double waterplane_iyy_m4 = 0;                 ///< int (x - x_F)^2 dA, longitudinal
+  double waterplane_ixy_m4 = 0;                 ///< int (x - x_F)(y - y_F) dA, product (0 for a symmetric upright hull)
   double bm_transverse_m = 0, bm_longitudinal_m = 0;
-  double km_transverse_m = 0, km_longitudinal_m = 0;   ///< above the baseline (lowest point)
+  double km_transverse_m = 0, km_longitudinal_m = 0;  ///< above the baseline (lowest point)
   double waterline_length_m = 0, waterline_breadth_m = 0;
   double waterline_x_min_m = 0, waterline_x_max_m = 0;
   double wetted_surface_m2 = 0;
-  double midship_x_m = 0;                ///< where the midship section area was taken
+  double midship_x_m = 0;  ///< where the midship section area was taken
   double midship_area_m2 = 0;
-  double reference_length_m = 0;         ///< Lpp if given, else the waterline length
+  double reference_length_m = 0;  ///< Lpp if given, else the waterline length
   double block_coefficient = 0, midship_coefficient = 0, waterplane_coefficient = 0, prismatic_coefficient = 0;
 };
 
 /// Options of compute_hydrostatics.
 struct HydrostaticsOptions {
   double rho_kg_m3 = 1025.0;
-  std::optional<double> lpp_m;   ///< with Lpp: Cb, Cw use Lpp and the midship section is x = 0;
-                                 ///< without: the waterline length and its middle
+  std::optional<double> lpp_m;  ///< with Lpp: Cb, Cw use Lpp and the midship section is x = 0;
+                                ///< without: the waterline length and its middle
 };
 
 /// Compute the hydrostatics at a horizontal waterline z = waterline_z.

@@ -170,8 +170,10 @@ double pchip(const std::vector<double>& x, const std::vector<double>& y, double 
       const double h0 = x[a + 1] - x[a], h1 = x[b + 1] - x[b];
       const double d0 = slope(a), d1 = slope(b);
       double d = ((2 * h0 + h1) * d0 - h0 * d1) / (h0 + h1);
-      if (d * d0 <= 0) d = 0;
-      else if (d0 * d1 <= 0 && std::abs(d) > std::abs(3 * d0)) d = 3 * d0;
+      if (d * d0 <= 0)
+        d = 0;
+      else if (d0 * d1 <= 0 && std::abs(d) > std::abs(3 * d0))
+        d = 3 * d0;
       return d;
     }
     const double d0 = slope(i - 1), d1 = slope(i);
@@ -275,8 +277,9 @@ TriangleMesh loft(const SectionOffsets& offsets, const LoftOptions& opt) {
     const double d = std::ceil((xs[k + 1] - xs[k]) / opt.max_station_spacing_m);
     total += d;
     if (!(total <= kMaxStations))
-      throw InputError(offsets.name + ": lofting at " + std::to_string(opt.max_station_spacing_m) +
-                       " m spacing would need more than 100000 stations: check the section x values (metres?) or give a larger --spacing");
+      throw InputError(
+          offsets.name + ": lofting at " + std::to_string(opt.max_station_spacing_m) +
+          " m spacing would need more than 100000 stations: check the section x values (metres?) or give a larger --spacing");
     subs[k] = std::max(1, static_cast<int>(d));
   }
   std::vector<HalfSection> out;

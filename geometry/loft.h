@@ -12,19 +12,19 @@ namespace driftstrip {
 
 /// One half section of a symmetric hull in the design frame.
 struct HalfSection {
-  double x_m = 0;                          ///< station, forward from midship
-  std::vector<Eigen::Vector2d> points;     ///< #P (half-breadth y >= 0, height z above baseline), from the deck down to the keel
+  double x_m = 0;                       ///< station, forward from midship
+  std::vector<Eigen::Vector2d> points;  ///< #P (half-breadth y >= 0, height z above baseline), from the deck down to the keel
 };
 
 /// The offsets of a symmetric hull, stations sorted aft to forward.
 struct SectionOffsets {
   std::string name;
-  double lpp_m = 0;                        ///< 0 when the file does not say
+  double lpp_m = 0;  ///< 0 when the file does not say
   std::vector<HalfSection> sections;
 };
 
-/// Read a VERES section geometry file (.mgf): name, three blank lines, Lpp, then blocks to the end of the file, each with its section
-/// number, x (from Lpp/2, POSITIVE AFT), point count n and n pairs "y z" from the top down
+/// Read a VERES section geometry file (.mgf): name, three blank lines, Lpp, then blocks to the end of the file, each with its
+/// section number, x (from Lpp/2, POSITIVE AFT), point count n and n pairs "y z" from the top down
 /// (../shared/hulls/SOURCES.md). x is turned into the design frame (x forward).
 /// @throws InputError naming the file, the line and what was expected
 SectionOffsets read_mgf(const std::string& path);
@@ -38,8 +38,8 @@ SectionOffsets parse_offsets_csv(const std::string& text, const std::string& nam
 
 /// Options of loft.
 struct LoftOptions {
-  int points_per_side = 48;                ///< points of each resampled half section
-  double max_station_spacing_m = 1.0;      ///< interpolated stations are added so that none is further apart
+  int points_per_side = 48;            ///< points of each resampled half section
+  double max_station_spacing_m = 1.0;  ///< interpolated stations are added so that none is further apart
 };
 
 /// Loft a closed, outward-oriented triangle mesh from half sections. Each section is resampled

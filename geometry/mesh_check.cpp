@@ -43,7 +43,10 @@ MeshReport check_mesh(TriangleMesh& mesh, const MeshCheckOptions& opt) {
   const double size = (r.bounding_box[1] - r.bounding_box[0]).norm();
 
   // Edge topology from the soup: how many faces use each undirected edge, and in which direction.
-  struct EdgeUse { int count = 0; int forward = 0; };
+  struct EdgeUse {
+    int count = 0;
+    int forward = 0;
+  };
   std::map<std::pair<int, int>, EdgeUse> edges;
   std::set<std::array<int, 3>> face_keys;
   std::vector<int> parent(mesh.vertices.size());
@@ -92,7 +95,8 @@ MeshReport check_mesh(TriangleMesh& mesh, const MeshCheckOptions& opt) {
                        " edges where neighbouring faces have opposite orientation: re-orient the faces consistently "
                        "(e.g. 'unify normals' in the CAD or mesh tool)");
   if (r.degenerate_faces > 0)
-    r.warnings.push_back(std::to_string(r.degenerate_faces) + " degenerate (zero-area) faces: they carry no area and are ignored");
+    r.warnings.push_back(std::to_string(r.degenerate_faces) +
+                         " degenerate (zero-area) faces: they carry no area and are ignored");
   if (r.connected_components > 1)
     r.warnings.push_back(std::to_string(r.connected_components) +
                          " separate bodies: hydrostatics add them up; check that no stray part (a rudder, a box) was exported");

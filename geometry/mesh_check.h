@@ -16,17 +16,17 @@ struct MeshReport {
   int triangles = 0, vertices = 0;
   std::array<Eigen::Vector3d, 2> bounding_box{};
   int connected_components = 0;
-  int border_edges = 0;                 ///< edges with one face: an open deck is fine, a hole below the waterline is not
-  double border_z_min_m = 0;            ///< lowest point of any border edge (m, mesh frame)
-  int non_manifold_edges = 0;           ///< edges with three or more faces
-  int inconsistent_edges = 0;           ///< edges whose two faces run it in the same direction (orientation flips)
-  int degenerate_faces = 0;             ///< faces with (near) zero area
-  int duplicate_faces = 0;              ///< faces with the same three vertices as another face
-  int self_intersections = 0;           ///< pairs of faces that intersect other than at shared edges/vertices; -1 when not tested
-  double signed_volume_m3 = 0;          ///< > 0: outward, < 0: inward normals
-  bool inverted = false;                ///< normals point inward
-  std::vector<std::string> errors;      ///< defects that make the hull unusable, each with the fix
-  std::vector<std::string> warnings;    ///< defects that were tolerated or repaired
+  int border_edges = 0;               ///< edges with one face: an open deck is fine, a hole below the waterline is not
+  double border_z_min_m = 0;          ///< lowest point of any border edge (m, mesh frame)
+  int non_manifold_edges = 0;         ///< edges with three or more faces
+  int inconsistent_edges = 0;         ///< edges whose two faces run it in the same direction (orientation flips)
+  int degenerate_faces = 0;           ///< faces with (near) zero area
+  int duplicate_faces = 0;            ///< faces with the same three vertices as another face
+  int self_intersections = 0;         ///< pairs of faces that intersect other than at shared edges/vertices; -1 when not tested
+  double signed_volume_m3 = 0;        ///< > 0: outward, < 0: inward normals
+  bool inverted = false;              ///< normals point inward
+  std::vector<std::string> errors;    ///< defects that make the hull unusable, each with the fix
+  std::vector<std::string> warnings;  ///< defects that were tolerated or repaired
 };
 
 /// Options of check_mesh.

@@ -21,8 +21,7 @@ LoadedMesh load_mesh(const std::string& path, const MeshFrame& frame) {
   // Drop normals, colours and texture coordinates before anything else: STL carries one normal
   // per facet, which would keep the three corners of every facet apart. We weld ourselves.
   importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS, aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS |
-                                                          aiComponent_COLORS | aiComponent_TEXCOORDS |
-                                                          aiComponent_MATERIALS);
+                                                          aiComponent_COLORS | aiComponent_TEXCOORDS | aiComponent_MATERIALS);
   const aiScene* scene =
       importer.ReadFile(path, aiProcess_RemoveComponent | aiProcess_Triangulate | aiProcess_PreTransformVertices);
   if (!scene) throw InputError(path + ": cannot read a mesh: " + importer.GetErrorString());

@@ -11,9 +11,9 @@ namespace driftstrip {
 
 /// Result of load_mesh.
 struct LoadedMesh {
-  TriangleMesh mesh;          ///< welded, in the design frame
-  int raw_vertices = 0;       ///< vertices in the file, before welding
-  int dropped_faces = 0;      ///< faces that collapsed when coincident vertices were welded
+  TriangleMesh mesh;      ///< welded, in the design frame
+  int raw_vertices = 0;   ///< vertices in the file, before welding
+  int dropped_faces = 0;  ///< faces that collapsed when coincident vertices were welded
 };
 
 /// Read a mesh file, drop normals and other attributes, weld coincident vertices, and apply

@@ -104,7 +104,8 @@ void validate_piece(const SectionPiece& p, const std::string& where) {
     for (std::size_t j = i + 2; j < m; ++j) {
       if (p.submerged && i == 0 && j == m - 1) continue;
       if (segments_cross(p.points[i], p.points[(i + 1) % n], p.points[j], p.points[(j + 1) % n]))
-        throw InputError(where + ": the contour crosses itself (segments " + std::to_string(i + 1) + " and " + std::to_string(j + 1) + ")");
+        throw InputError(where + ": the contour crosses itself (segments " + std::to_string(i + 1) + " and " +
+                         std::to_string(j + 1) + ")");
     }
   if (p.area_m2() <= 0)
     throw InputError(where + ": the contour encloses no positive area: points are in the wrong order (starboard, keel, port)");
@@ -289,7 +290,8 @@ OffsetTable parse_offset_table(const std::string& text, const std::string& name)
         }
         p.points.emplace_back(r.number(v[0], "y"), r.number(v[1], "z"));
       }
-      validate_piece(p, name + ":" + std::to_string(piece_line) + ": station " + std::to_string(s + 1) + " piece " + std::to_string(k + 1));
+      validate_piece(
+          p, name + ":" + std::to_string(piece_line) + ": station " + std::to_string(s + 1) + " piece " + std::to_string(k + 1));
       st.pieces.push_back(std::move(p));
     }
     t.stations.push_back(std::move(st));
@@ -333,14 +335,15 @@ SectionPiece parse_contour_csv(const std::string& text, const std::string& path)
 
 std::string offset_table_to_csv(const OffsetTable& t) {
   std::ostringstream o;
-  o << "# driftstrip offsets, drift_deg " << num(t.drift_deg) << ", draft_m " << num(t.draft_m) << ", source " << t.source
-    << " (" << t.source_hash << "); travel frame, docs/conventions.md\n";
+  o << "# driftstrip offsets, drift_deg " << num(t.drift_deg) << ", draft_m " << num(t.draft_m) << ", source " << t.source << " ("
+    << t.source_hash << "); travel frame, docs/conventions.md\n";
   o << "station,x_m,piece,point,y_m,z_m\n";
   for (std::size_t s = 0; s < t.stations.size(); ++s)
     for (std::size_t k = 0; k < t.stations[s].pieces.size(); ++k) {
       const auto& pts = t.stations[s].pieces[k].points;
       for (std::size_t q = 0; q < pts.size(); ++q)
-        o << s + 1 << "," << num(t.stations[s].x_m) << "," << k + 1 << "," << q + 1 << "," << num(pts[q].x()) << "," << num(pts[q].y()) << "\n";
+        o << s + 1 << "," << num(t.stations[s].x_m) << "," << k + 1 << "," << q + 1 << "," << num(pts[q].x()) << ","
+          << num(pts[q].y()) << "\n";
     }
   return o.str();
 }
@@ -357,7 +360,8 @@ std::string offset_table_to_pdstrip(const OffsetTable& t, std::vector<std::strin
     for (const auto& p : st.pieces)
       if (!p.submerged && (!best || p.area_m2() > best->area_m2())) best = &p;
     if (st.pieces.size() > 1 && warnings)
-      warnings->push_back("station " + std::to_string(s + 1) + ": PDStrip takes one piece per section; only the largest waterline-piercing piece is written");
+      warnings->push_back("station " + std::to_string(s + 1) +
+                          ": PDStrip takes one piece per section; only the largest waterline-piercing piece is written");
     if (!best) continue;
     if (best->points.size() > 100 && warnings)
       warnings->push_back("station " + std::to_string(s + 1) + ": " + std::to_string(best->points.size()) +
@@ -392,8 +396,10 @@ std::string offset_table_to_half_breadth_table(const OffsetTable& t, int waterli
       // The keel line itself has no width; sample a hair above it.
       const double z = std::min(0.0, zk - t.draft_m + (zk == 0 ? 1e-6 * t.draft_m : 0.0));
       const auto hb = half_breadths(t.stations[s], z);
-      if (std::isnan(hb[0])) std::snprintf(b, sizeof b, " |       -      -  ");
-      else std::snprintf(b, sizeof b, " |  %7.3f %7.3f", hb[0], hb[1]);
+      if (std::isnan(hb[0]))
+        std::snprintf(b, sizeof b, " |       -      -  ");
+      else
+        std::snprintf(b, sizeof b, " |  %7.3f %7.3f", hb[0], hb[1]);
       o << b;
     }
     o << "\n";

@@ -21,23 +21,23 @@ struct SectionPiece {
 
 /// One station of the offset table.
 struct Station {
-  double x_m = 0;                       ///< along the track, forward, from midship
-  double dx_m = 0;                      ///< length of track this station stands for (integration weight)
+  double x_m = 0;   ///< along the track, forward, from midship
+  double dx_m = 0;  ///< length of track this station stands for (integration weight)
   std::vector<SectionPiece> pieces;
   double area_m2() const;
 };
 
 /// The offset table of one hull at one drift angle and draft.
 struct OffsetTable {
-  std::string source;                   ///< mesh file it was cut from
-  std::string source_hash;              ///< mesh_hash of that mesh
-  double drift_deg = 0;                 ///< beta (docs/conventions.md)
+  std::string source;       ///< mesh file it was cut from
+  std::string source_hash;  ///< mesh_hash of that mesh
+  double drift_deg = 0;     ///< beta (docs/conventions.md)
   double draft_m = 0;
-  double waterline_z_m = 0;             ///< waterline height in the mesh (design) frame
-  std::string spacing = "uniform";      ///< "uniform" or "cosine"
-  double x_min_m = 0, x_max_m = 0;      ///< wetted extent along the track
-  std::vector<Station> stations;        ///< aft to forward
-  std::vector<std::string> notes;       ///< e.g. stations dropped for having no wetted part
+  double waterline_z_m = 0;         ///< waterline height in the mesh (design) frame
+  std::string spacing = "uniform";  ///< "uniform" or "cosine"
+  double x_min_m = 0, x_max_m = 0;  ///< wetted extent along the track
+  std::vector<Station> stations;    ///< aft to forward
+  std::vector<std::string> notes;   ///< e.g. stations dropped for having no wetted part
   /// Sum of station areas times dx: the underwater volume by the midpoint rule (m^3).
   double volume_m3() const;
 };

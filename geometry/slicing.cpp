@@ -69,8 +69,10 @@ void wetted_parts(const Polyline& line, std::vector<SectionPiece>& out) {
       const double t = a.y() / (a.y() - b.y());
       Eigen::Vector2d c = a + t * (b - a);
       c.y() = 0.0;
-      if ((c - arc.back()).norm() > 0) arc.push_back(c);
-      else arc.back().y() = 0.0;
+      if ((c - arc.back()).norm() > 0)
+        arc.push_back(c);
+      else
+        arc.back().y() = 0.0;
       SectionPiece s;
       s.points = arc;
       if (s.points.front().x() > s.points.back().x()) std::reverse(s.points.begin(), s.points.end());
@@ -116,7 +118,8 @@ std::vector<SectionPiece> HullSlicer::cut(double x0) const {
   for (const auto& p : pieces) amax = std::max(amax, std::abs(p.area_m2()));
   for (auto& p : pieces)
     if (std::abs(p.area_m2()) > 1e-9 * std::max(amax, 1e-30) && p.area_m2() > 0) kept.push_back(std::move(p));
-  std::sort(kept.begin(), kept.end(), [](const SectionPiece& a, const SectionPiece& b) { return a.points.front().x() < b.points.front().x(); });
+  std::sort(kept.begin(), kept.end(),
+            [](const SectionPiece& a, const SectionPiece& b) { return a.points.front().x() < b.points.front().x(); });
   return kept;
 }
 
@@ -127,10 +130,10 @@ OffsetTable slice_hull(const TriangleMesh& mesh, const SlicingOptions& opt) {
   if (opt.stations < 2) throw InputError("at least 2 stations are needed, not " + std::to_string(opt.stations));
   if (mesh.faces.empty()) throw InputError("the mesh has no faces");
   const auto bb = bounding_box(mesh);
-  if (!(opt.waterline_z_m > bb[0].z()))
-    throw InputError("the waterline is at or below the keel: give a positive draft");
+  if (!(opt.waterline_z_m > bb[0].z())) throw InputError("the waterline is at or below the keel: give a positive draft");
   if (!(opt.waterline_z_m < bb[1].z()))
-    throw InputError("the draft puts the waterline at or above the deck (top of the hull z = " + std::to_string(bb[1].z()) + " m)");
+    throw InputError("the draft puts the waterline at or above the deck (top of the hull z = " + std::to_string(bb[1].z()) +
+                     " m)");
   // Travel frame: hull frame turned by +beta, i.e. the hull rotated by -beta (docs/conventions.md).
   const double beta = opt.drift_deg * M_PI / 180.0;
   TriangleMesh travel = rotate_about_z(mesh, -beta);

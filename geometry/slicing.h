@@ -16,11 +16,11 @@ enum class StationSpacing {
 };
 
 struct SlicingOptions {
-  double drift_deg = 0;           ///< beta, |beta| < 90 (docs/conventions.md)
-  double waterline_z_m = 0;       ///< waterline height in the mesh (design) frame
-  int stations = 24;              ///< N >= 2
+  double drift_deg = 0;      ///< beta, |beta| < 90 (docs/conventions.md)
+  double waterline_z_m = 0;  ///< waterline height in the mesh (design) frame
+  int stations = 24;         ///< N >= 2
   StationSpacing spacing = StationSpacing::Uniform;
-  std::string source;             ///< file name recorded in the table
+  std::string source;  ///< file name recorded in the table
 };
 
 /// Rotate the hull into the travel frame and cut it at N stations normal to the track.

@@ -36,9 +36,9 @@ std::string tick_label(double v, double step) {
 
 /// A rectangular panel mapping data (x, y) to pixels, with axes drawn by `axes`.
 struct Panel {
-  double px, py, pw, ph;          // pixel box
-  double x0, x1, y0, y1;          // data box
-  bool equal = false;             // equal scales in x and y
+  double px, py, pw, ph;  // pixel box
+  double x0, x1, y0, y1;  // data box
+  bool equal = false;     // equal scales in x and y
   void fit_equal() {
     const double sx = pw / (x1 - x0), sy = ph / (y1 - y0);
     const double s = std::min(sx, sy);
@@ -57,16 +57,19 @@ struct Panel {
     for (double t = std::ceil(x0 / sx) * sx; t <= x1 + 1e-9 * sx; t += sx) {
       o << "<line x1='" << f2(X(t)) << "' y1='" << f2(py) << "' x2='" << f2(X(t)) << "' y2='" << f2(py + ph)
         << "' stroke='#ddd' stroke-width='0.5'/>\n";
-      o << "<text x='" << f2(X(t)) << "' y='" << f2(py + ph + 14) << "' font-size='11' text-anchor='middle'>" << tick_label(t, sx) << "</text>\n";
+      o << "<text x='" << f2(X(t)) << "' y='" << f2(py + ph + 14) << "' font-size='11' text-anchor='middle'>" << tick_label(t, sx)
+        << "</text>\n";
     }
     for (double t = std::ceil(y0 / sy) * sy; t <= y1 + 1e-9 * sy; t += sy) {
       o << "<line x1='" << f2(px) << "' y1='" << f2(Y(t)) << "' x2='" << f2(px + pw) << "' y2='" << f2(Y(t))
         << "' stroke='#ddd' stroke-width='0.5'/>\n";
-      o << "<text x='" << f2(px - 5) << "' y='" << f2(Y(t) + 4) << "' font-size='11' text-anchor='end'>" << tick_label(t, sy) << "</text>\n";
+      o << "<text x='" << f2(px - 5) << "' y='" << f2(Y(t) + 4) << "' font-size='11' text-anchor='end'>" << tick_label(t, sy)
+        << "</text>\n";
     }
-    o << "<text x='" << f2(px + pw / 2) << "' y='" << f2(py + ph + 32) << "' font-size='12' text-anchor='middle'>" << svg_escape(xl) << "</text>\n";
-    o << "<text transform='translate(" << f2(px - 42) << "," << f2(py + ph / 2) << ") rotate(-90)' font-size='12' text-anchor='middle'>"
-      << svg_escape(yl) << "</text>\n";
+    o << "<text x='" << f2(px + pw / 2) << "' y='" << f2(py + ph + 32) << "' font-size='12' text-anchor='middle'>"
+      << svg_escape(xl) << "</text>\n";
+    o << "<text transform='translate(" << f2(px - 42) << "," << f2(py + ph / 2)
+      << ") rotate(-90)' font-size='12' text-anchor='middle'>" << svg_escape(yl) << "</text>\n";
   }
 };
 
@@ -85,12 +88,23 @@ std::string svg_escape(const std::string& s) {
   std::string o;
   for (char c : s) {
     switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '\'': o += "&apos;"; break;
-      case '"': o += "&quot;"; break;
-      default: o += c;
+      case '&':
+        o += "&amp;";
+        break;
+      case '<':
+        o += "&lt;";
+        break;
+      case '>':
+        o += "&gt;";
+        break;
+      case '\'':
+        o += "&apos;";
+        break;
+      case '"':
+        o += "&quot;";
+        break;
+      default:
+        o += c;
     }
   }
   return o;
@@ -127,7 +141,8 @@ std::string line_plot_svg(const LinePlot& plot) {
   std::vector<std::string> labels;
   for (const auto& s : plot.series) labels.push_back(s.label);
   legend(o, 545, 60, labels);
-  o << "<text x='" << W - 8 << "' y='" << H - 8 << "' font-size='10' text-anchor='end' fill='#666'>" << svg_escape(plot.footnote) << "</text>\n";
+  o << "<text x='" << W - 8 << "' y='" << H - 8 << "' font-size='10' text-anchor='end' fill='#666'>" << svg_escape(plot.footnote)
+    << "</text>\n";
   o << "</svg>\n";
   return o.str();
 }
@@ -158,23 +173,26 @@ std::string offsets_svg(const std::vector<OffsetTable>& tables, const std::vecto
   std::ostringstream o;
   o << "<?xml version='1.0' encoding='UTF-8'?>\n<svg xmlns='http://www.w3.org/2000/svg' width='" << W << "' height='" << H
     << "' viewBox='0 0 " << W << " " << H << "' font-family='sans-serif'>\n<rect width='100%' height='100%' fill='white'/>\n";
-  o << "<text x='" << W / 2 << "' y='24' font-size='15' text-anchor='middle'>Body plan across the direction of travel (looking forward)"
+  o << "<text x='" << W / 2
+    << "' y='24' font-size='15' text-anchor='middle'>Body plan across the direction of travel (looking forward)"
     << "</text>\n";
   body.axes(o, "y (m), to port  \u2192", "z (m), from the waterline");
   // waterline and track centreline
-  o << "<line x1='" << f2(body.X(body.x0)) << "' y1='" << f2(body.Y(0)) << "' x2='" << f2(body.X(body.x1)) << "' y2='" << f2(body.Y(0))
-    << "' stroke='#0077cc' stroke-width='1.2'/>\n";
-  o << "<text x='" << f2(body.X(body.x1) - 4) << "' y='" << f2(body.Y(0) - 4) << "' font-size='11' text-anchor='end' fill='#0077cc'>WL</text>\n";
-  o << "<line x1='" << f2(body.X(0)) << "' y1='" << f2(body.Y(body.y0)) << "' x2='" << f2(body.X(0)) << "' y2='" << f2(body.Y(body.y1))
-    << "' stroke='#888' stroke-width='1' stroke-dasharray='6,4'/>\n";
-  o << "<text x='" << f2(body.X(0) + 4) << "' y='" << f2(body.Y(body.y1) + 12) << "' font-size='11' fill='#888'>CL of track</text>\n";
+  o << "<line x1='" << f2(body.X(body.x0)) << "' y1='" << f2(body.Y(0)) << "' x2='" << f2(body.X(body.x1)) << "' y2='"
+    << f2(body.Y(0)) << "' stroke='#0077cc' stroke-width='1.2'/>\n";
+  o << "<text x='" << f2(body.X(body.x1) - 4) << "' y='" << f2(body.Y(0) - 4)
+    << "' font-size='11' text-anchor='end' fill='#0077cc'>WL</text>\n";
+  o << "<line x1='" << f2(body.X(0)) << "' y1='" << f2(body.Y(body.y0)) << "' x2='" << f2(body.X(0)) << "' y2='"
+    << f2(body.Y(body.y1)) << "' stroke='#888' stroke-width='1' stroke-dasharray='6,4'/>\n";
+  o << "<text x='" << f2(body.X(0) + 4) << "' y='" << f2(body.Y(body.y1) + 12)
+    << "' font-size='11' fill='#888'>CL of track</text>\n";
   for (std::size_t k = 0; k < tables.size(); ++k) {
     for (const auto& s : tables[k].stations) {
       // forward stations solid, aft stations dashed, as a body plan separates fore and aft body
       const bool fwd = s.x_m >= 0;
       for (const auto& p : s.pieces) {
-        o << "<polyline fill='none' stroke='" << kColours[k % 8] << "' stroke-width='1' " << (fwd ? "" : "stroke-dasharray='4,2' ")
-          << "points='";
+        o << "<polyline fill='none' stroke='" << kColours[k % 8] << "' stroke-width='1' "
+          << (fwd ? "" : "stroke-dasharray='4,2' ") << "points='";
         for (const auto& q : p.points) o << f2(body.X(q.x())) << "," << f2(body.Y(q.y())) << " ";
         if (p.submerged && !p.points.empty()) o << f2(body.X(p.points[0].x())) << "," << f2(body.Y(p.points[0].y()));
         o << "'/>\n";
@@ -183,9 +201,11 @@ std::string offsets_svg(const std::vector<OffsetTable>& tables, const std::vecto
   }
   std::vector<std::string> leg = labels;
   legend(o, 95, 70, leg);
-  o << "<text x='95' y='" << f2(70 + 16 * leg.size() + 6) << "' font-size='10' fill='#555'>solid: forward of midship, dashed: aft</text>\n";
+  o << "<text x='95' y='" << f2(70 + 16 * leg.size() + 6)
+    << "' font-size='10' fill='#555'>solid: forward of midship, dashed: aft</text>\n";
 
-  o << "<text x='" << W / 2 << "' y='500' font-size='15' text-anchor='middle'>Plan view in the travel frame: waterline and stations</text>\n";
+  o << "<text x='" << W / 2
+    << "' y='500' font-size='15' text-anchor='middle'>Plan view in the travel frame: waterline and stations</text>\n";
   plan.axes(o, "x (m) along the track, forward \u2192", "y (m), to port");
   for (std::size_t k = 0; k < tables.size(); ++k) {
     std::ostringstream stbd, port;
@@ -200,9 +220,10 @@ std::string offsets_svg(const std::vector<OffsetTable>& tables, const std::vecto
     o << "<polyline fill='none' stroke='" << kColours[k % 8] << "' stroke-width='1.5' points='" << stbd.str() << "'/>\n";
     o << "<polyline fill='none' stroke='" << kColours[k % 8] << "' stroke-width='1.5' points='" << port.str() << "'/>\n";
   }
-  o << "<line x1='" << f2(plan.X(plan.x0)) << "' y1='" << f2(plan.Y(0)) << "' x2='" << f2(plan.X(plan.x1)) << "' y2='" << f2(plan.Y(0))
-    << "' stroke='#888' stroke-dasharray='6,4'/>\n";
-  o << "<text x='" << W - 8 << "' y='" << H - 8 << "' font-size='10' text-anchor='end' fill='#666'>travel frame, metres: docs/conventions.md</text>\n";
+  o << "<line x1='" << f2(plan.X(plan.x0)) << "' y1='" << f2(plan.Y(0)) << "' x2='" << f2(plan.X(plan.x1)) << "' y2='"
+    << f2(plan.Y(0)) << "' stroke='#888' stroke-dasharray='6,4'/>\n";
+  o << "<text x='" << W - 8 << "' y='" << H - 8
+    << "' font-size='10' text-anchor='end' fill='#666'>travel frame, metres: docs/conventions.md</text>\n";
   o << "</svg>\n";
   return o.str();
 }

@@ -13,11 +13,16 @@ namespace driftstrip {
 
 double metres_per_unit(LengthUnit u) {
   switch (u) {
-    case LengthUnit::Millimetre: return 1e-3;
-    case LengthUnit::Centimetre: return 1e-2;
-    case LengthUnit::Metre: return 1.0;
-    case LengthUnit::Inch: return 0.0254;
-    case LengthUnit::Foot: return 0.3048;
+    case LengthUnit::Millimetre:
+      return 1e-3;
+    case LengthUnit::Centimetre:
+      return 1e-2;
+    case LengthUnit::Metre:
+      return 1.0;
+    case LengthUnit::Inch:
+      return 0.0254;
+    case LengthUnit::Foot:
+      return 0.3048;
   }
   return 1.0;
 }

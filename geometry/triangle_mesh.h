@@ -21,8 +21,8 @@ class InputError : public std::runtime_error {
 
 /// An indexed triangle mesh.
 struct TriangleMesh {
-  std::vector<Eigen::Vector3d> vertices;   ///< #V vertex positions (m)
-  std::vector<std::array<int, 3>> faces;   ///< #F triangles, indices into vertices, counter-clockwise seen from outside
+  std::vector<Eigen::Vector3d> vertices;  ///< #V vertex positions (m)
+  std::vector<std::array<int, 3>> faces;  ///< #F triangles, indices into vertices, counter-clockwise seen from outside
 };
 
 /// Length units a mesh file may be written in.
@@ -30,10 +30,10 @@ enum class LengthUnit { Millimetre, Centimetre, Metre, Inch, Foot };
 
 /// How an imported mesh maps to the design frame.
 struct MeshFrame {
-  LengthUnit unit = LengthUnit::Metre;  ///< unit of the file's coordinates
-  char up = 'z';                        ///< the file's vertical axis: 'z' (as is) or 'y'
-  Eigen::Vector3d translate_m{0, 0, 0}; ///< added after scaling and axis swap (m)
-  bool keel_to_zero = false;            ///< shift z so that the lowest point lies on z = 0 (baseline)
+  LengthUnit unit = LengthUnit::Metre;   ///< unit of the file's coordinates
+  char up = 'z';                         ///< the file's vertical axis: 'z' (as is) or 'y'
+  Eigen::Vector3d translate_m{0, 0, 0};  ///< added after scaling and axis swap (m)
+  bool keel_to_zero = false;             ///< shift z so that the lowest point lies on z = 0 (baseline)
 };
 
 /// Metres per unit. @param[in] u unit. @return scale factor to metres.

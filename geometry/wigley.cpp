@@ -22,7 +22,8 @@ double wigley_half_breadth(const WigleyHull& h, double x, double z) {
   if (zeta < 0) zeta = 0;  // wall-sided above the waterline
   if (zeta > 1) return 0.0;
   const double a = 1 - xi * xi;
-  const double eta = (1 - zeta * zeta) * a * (1 + h.c * xi * xi) + h.alpha * zeta * zeta * (1 - std::pow(zeta, 8)) * std::pow(a, 4);
+  const double eta =
+      (1 - zeta * zeta) * a * (1 + h.c * xi * xi) + h.alpha * zeta * zeta * (1 - std::pow(zeta, 8)) * std::pow(a, 4);
   return 0.5 * h.beam_m * eta;
 }
 

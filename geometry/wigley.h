@@ -13,9 +13,9 @@ namespace driftstrip {
 
 struct WigleyHull {
   double length_m = 3.0, beam_m = 0.3, draft_m = 0.1875;
-  double alpha = 0.0;          ///< Journee's alpha (1: models I, II; 0: III, IV)
-  double c = 0.2;              ///< coefficient of the (1 + c xi^2) factor (0: classic Wigley)
-  double depth_m = 0.28125;    ///< keel to deck (1.5 T by default)
+  double alpha = 0.0;        ///< Journee's alpha (1: models I, II; 0: III, IV)
+  double c = 0.2;            ///< coefficient of the (1 + c xi^2) factor (0: classic Wigley)
+  double depth_m = 0.28125;  ///< keel to deck (1.5 T by default)
 };
 
 /// Journee's models: 1..4. @throws InputError for other numbers.

@@ -35,9 +35,9 @@ inline double log_sq(double r2) { return r2 > 0.0 ? std::log(r2) : 0.0; }
 /// @param[in] on_segment  true if p is on the segment itself (w = 0, double-layer principal value 0).
 /// @param[out] single_layer  int log r ds.
 /// @param[out] double_layer  int dlog r/dn_q ds.
-inline void log_segment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& t,
-                        const Eigen::Vector2d& n, double L, double log_ra_sq, double log_rb_sq, double theta,
-                        bool on_segment, double& single_layer, double& double_layer) {
+inline void log_segment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& t, const Eigen::Vector2d& n,
+                        double L, double log_ra_sq, double log_rb_sq, double theta, bool on_segment, double& single_layer,
+                        double& double_layer) {
   const Eigen::Vector2d pa = p - a;
   const double u = pa.dot(t);
   const double w = on_segment ? 0.0 : pa.dot(n);
@@ -79,20 +79,20 @@ inline WaveNode make_wave_node(double V, double X, cd exp_mZ, cd log_mZ) {
 /// @param[in] K      wave number.
 /// @param[in] c_len  2 (1 + log K).
 /// @param[in,out] acc  accumulated integrals.
-inline void regular_piece(const WaveNode& A, const WaveNode& B, const Eigen::Vector2d& t, const Eigen::Vector2d& n,
-                          double sx, double len, double K, double c_len, PanelIntegral& acc) {
+inline void regular_piece(const WaveNode& A, const WaveNode& B, const Eigen::Vector2d& t, const Eigen::Vector2d& n, double sx,
+                          double len, double K, double c_len, PanelIntegral& acc) {
   // Real arithmetic written out (std::complex products carry a NaN-recovery branch; this is the inner loop).
   // 1/c = conj(c)/K^2, |c| = K.
   const double cr = -t.y() / K, ci = -sx * t.x() / K;
-  const double hr = B.H.real() - A.H.real(), hi = B.H.imag() - A.H.imag();                      // dH
-  const double ur = B.Z_log_mZ.real() - A.Z_log_mZ.real() - hr;                                   // dZL - dH
+  const double hr = B.H.real() - A.H.real(), hi = B.H.imag() - A.H.imag();  // dH
+  const double ur = B.Z_log_mZ.real() - A.Z_log_mZ.real() - hr;             // dZL - dH
   const double ui = B.Z_log_mZ.imag() - A.Z_log_mZ.imag() - hi;
   const double er = B.exp_mZ.real() - A.exp_mZ.real(), ei = B.exp_mZ.imag() - A.exp_mZ.imag();  // dE
-  const double dr = er * cr - ei * ci, di = er * ci + ei * cr;                                    // dE / c
+  const double dr = er * cr - ei * ci, di = er * ci + ei * cr;                                  // dE / c
   const double two_pi = 2.0 * kPi;
   acc.g += cd(-2.0 * (ur * cr - ui * ci) + len * c_len - two_pi * di, two_pi * dr);
   const double pr = hr * cr - hi * ci, pi = hr * ci + hi * cr;  // dH / c
-  const double ny = sx * n.x(), nz = n.y();                      // s_x n_y, n_z
+  const double ny = sx * n.x(), nz = n.y();                     // s_x n_y, n_z
   acc.dg_dn += cd(2.0 * K * (nz * pr + ny * pi) + two_pi * K * (ny * dr - nz * di), two_pi * K * (ny * di + nz * dr));
 }
 
@@ -101,12 +101,10 @@ inline void regular_piece(const WaveNode& A, const WaveNode& B, const Eigen::Vec
 /// @param[in] x  argument, 0 <= x <= 1.
 /// @return atan(x).
 inline double atan_unit(double x) {
-  constexpr double P0 = -8.750608600031904122785E-1, P1 = -1.615753718733365076637E1,
-                   P2 = -7.500855792314704667340E1, P3 = -1.228866684490136173410E2,
-                   P4 = -6.485021904942025371773E1;
-  constexpr double Q0 = 2.485846490142306297962E1, Q1 = 1.650270098316988542046E2,
-                   Q2 = 4.328810604912902668951E2, Q3 = 4.853903996359136964868E2,
-                   Q4 = 1.945506571482613964425E2;
+  constexpr double P0 = -8.750608600031904122785E-1, P1 = -1.615753718733365076637E1, P2 = -7.500855792314704667340E1,
+                   P3 = -1.228866684490136173410E2, P4 = -6.485021904942025371773E1;
+  constexpr double Q0 = 2.485846490142306297962E1, Q1 = 1.650270098316988542046E2, Q2 = 4.328810604912902668951E2,
+                   Q3 = 4.853903996359136964868E2, Q4 = 1.945506571482613964425E2;
   constexpr double kTanPi8 = 0.41421356237309504880, kMoreBits = 6.123233995736765886130E-17;
   double y = 0.0, extra = 0.0;
   if (x > kTanPi8) {
@@ -216,8 +214,8 @@ PolylineWave make_wave(const PolylineFrames& f, double K) {
   return w;
 }
 
-void geometry_row(const PolylineFrames& pf, const Eigen::Vector2d& p, int self_panel, double* half_log_r3,
-                  double* arg_mZ, double* sg, double* dg) {
+void geometry_row(const PolylineFrames& pf, const Eigen::Vector2d& p, int self_panel, double* half_log_r3, double* arg_mZ,
+                  double* sg, double* dg) {
   const int m = pf.node_count();
   const double y = p.x(), z = p.y();
   constexpr double kHalfPi = 0.5 * kPi;
@@ -258,16 +256,15 @@ void geometry_row(const PolylineFrames& pf, const Eigen::Vector2d& p, int self_p
     double s1, d1, s3, d3;
     log_segment(p, f.a, f.t, f.n, f.L, lr1[j], lr1[j + 1], std::abs(dphi), self, s1, d1);
     // log r3^2 = 2 * (0.5 log r3^2) exactly (scaling by 2 is exact).
-    log_segment(p, f.am, f.tm, f.nm, f.L, 2.0 * half_log_r3[j], 2.0 * half_log_r3[j + 1],
-                std::abs(phi3[j + 1] - phi3[j]), false, s3, d3);
+    log_segment(p, f.am, f.tm, f.nm, f.L, 2.0 * half_log_r3[j], 2.0 * half_log_r3[j + 1], std::abs(phi3[j + 1] - phi3[j]), false,
+                s3, d3);
     sg[j] = s1 + s3;
     dg[j] = d1 + d3;
   }
 }
 
 void wave_row(const PolylineFrames& pf, const PolylineWave& w, const Eigen::Vector2d& p, const double* half_log_r3,
-              const double* arg_mZ, const double* sg, const double* dg, double* g_re, double* g_im, double* d_re,
-              double* d_im) {
+              const double* arg_mZ, const double* sg, const double* dg, double* g_re, double* g_im, double* d_re, double* d_im) {
   const int m = pf.node_count();
   const double y = p.x(), z = p.y();
   const double K = w.K;

@@ -31,9 +31,9 @@ namespace driftstrip {
 
 /// Point value of G split into its singular and regular parts.
 struct GreenSplit {
-  double log_r1 = 0.0;                  ///< log |p - q|
-  double log_r3 = 0.0;                  ///< log |p - q'|, q' = (xi, -zeta) the image in z = 0
-  std::complex<double> regular{0.0};    ///< G_reg = G - log r1 - log r3
+  double log_r1 = 0.0;                ///< log |p - q|
+  double log_r3 = 0.0;                ///< log |p - q'|, q' = (xi, -zeta) the image in z = 0
+  std::complex<double> regular{0.0};  ///< G_reg = G - log r1 - log r3
   /// @return the full Green function G = log r1 + log r3 + G_reg.
   std::complex<double> value() const { return log_r1 + log_r3 + regular; }
 };
@@ -62,10 +62,10 @@ std::complex<double> green2d_wave(double V, double X);
 
 /// Values at one source point that the closed-form panel integrals of G_reg need.
 struct WaveNode {
-  std::complex<double> Z;        ///< V - iX
-  std::complex<double> H;        ///< F(Z) + log(-Z), bounded as Z -> 0
-  std::complex<double> exp_mZ;   ///< e^{-Z}
-  std::complex<double> Z_log_mZ; ///< Z log(-Z)
+  std::complex<double> Z;         ///< V - iX
+  std::complex<double> H;         ///< F(Z) + log(-Z), bounded as Z -> 0
+  std::complex<double> exp_mZ;    ///< e^{-Z}
+  std::complex<double> Z_log_mZ;  ///< Z log(-Z)
 };
 
 /// Evaluates the node quantities of the regular part at (V, X).
@@ -91,8 +91,7 @@ class PolylineGreenIntegrator {
   /// @param[in] K        wave number, > 0.
   /// @param[in] nodes    polyline nodes, all with z <= 0; panel j joins nodes[j] and nodes[j+1].
   /// @param[in] normals  unit normal of each panel (size nodes.size() - 1), perpendicular to the panel.
-  PolylineGreenIntegrator(double K, const std::vector<Eigen::Vector2d>& nodes,
-                          const std::vector<Eigen::Vector2d>& normals);
+  PolylineGreenIntegrator(double K, const std::vector<Eigen::Vector2d>& nodes, const std::vector<Eigen::Vector2d>& normals);
 
   /// Integrates G and dG/dn_q over every panel of the polyline for field point p.
   /// @param[in] p           field point (y, z), z <= 0, not on a node.

@@ -6,11 +6,16 @@ namespace driftstrip {
 
 const char* mode_name(Mode m) {
   switch (m) {
-    case Mode::Sway: return "sway";
-    case Mode::Heave: return "heave";
-    case Mode::Roll: return "roll";
-    case Mode::Pitch: return "pitch";
-    case Mode::Yaw: return "yaw";
+    case Mode::Sway:
+      return "sway";
+    case Mode::Heave:
+      return "heave";
+    case Mode::Roll:
+      return "roll";
+    case Mode::Pitch:
+      return "pitch";
+    case Mode::Yaw:
+      return "yaw";
   }
   return "?";
 }

@@ -35,8 +35,7 @@ inline constexpr int kNumModes = 5;
 constexpr int index(Mode m) { return static_cast<int>(m); }
 
 /// All modes in index order (for loops).
-inline constexpr std::array<Mode, kNumModes> kAllModes{Mode::Sway, Mode::Heave, Mode::Roll, Mode::Pitch,
-                                                       Mode::Yaw};
+inline constexpr std::array<Mode, kNumModes> kAllModes{Mode::Sway, Mode::Heave, Mode::Roll, Mode::Pitch, Mode::Yaw};
 
 /// Short name of a mode ("sway", "heave", ...).
 /// @param[in] m mode
@@ -50,11 +49,11 @@ using Matrix6d = Eigen::Matrix<double, 6, 6>;
 
 /// One regular incident wave seen from the ship.
 struct WaveCondition {
-  double omega_rad_s = 0;       ///< absolute (earth-frame) circular frequency omega
-  double omega_e_rad_s = 0;     ///< encounter frequency omega_e = omega - k U cos chi
-  double wave_number_1_m = 0;   ///< k = omega^2 / g
-  double heading_rad = 0;       ///< chi (180 deg = head seas)
-  double speed_m_s = 0;         ///< ship speed U along +x
+  double omega_rad_s = 0;      ///< absolute (earth-frame) circular frequency omega
+  double omega_e_rad_s = 0;    ///< encounter frequency omega_e = omega - k U cos chi
+  double wave_number_1_m = 0;  ///< k = omega^2 / g
+  double heading_rad = 0;      ///< chi (180 deg = head seas)
+  double speed_m_s = 0;        ///< ship speed U along +x
 };
 
 /// Deep-water incident-wave condition for absolute frequency omega.

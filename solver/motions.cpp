@@ -96,8 +96,7 @@ Matrix6d rotation_about_z_6dof(double beta_rad) {
 double additional_roll_damping(double fraction_of_critical, double c44, double m44, double a44) {
   if (fraction_of_critical == 0.0) return 0.0;
   if (fraction_of_critical < 0.0) throw std::invalid_argument("additional_roll_damping: fraction < 0");
-  if (!(c44 > 0.0) || !(m44 + a44 > 0.0))
-    throw std::invalid_argument("additional_roll_damping: needs C44 > 0 and M44 + A44 > 0");
+  if (!(c44 > 0.0) || !(m44 + a44 > 0.0)) throw std::invalid_argument("additional_roll_damping: needs C44 > 0 and M44 + A44 > 0");
   return 2.0 * fraction_of_critical * std::sqrt(c44 * (m44 + a44));
 }
 
@@ -107,16 +106,15 @@ Vector5cd MotionResponse::rao() const {
   return r;
 }
 
-MotionResponse solve_motions(const Matrix5d& mass, const Matrix5d& added_mass, const Matrix5d& damping,
-                             const Matrix5d& restoring, const Vector5cd& force, const WaveCondition& wave,
-                             const MotionOptions& opt) {
+MotionResponse solve_motions(const Matrix5d& mass, const Matrix5d& added_mass, const Matrix5d& damping, const Matrix5d& restoring,
+                             const Vector5cd& force, const WaveCondition& wave, const MotionOptions& opt) {
   const double w = wave.omega_e_rad_s;
   const int r = index(Mode::Roll);
   Matrix5d b = damping;
   const double b44 = additional_roll_damping(opt.roll_damping_fraction, restoring(r, r), mass(r, r), added_mass(r, r));
   b(r, r) += b44;
-  const Matrix5cd s = (-w * w) * (mass + added_mass).cast<Complex>() + Complex(0.0, w) * b.cast<Complex>() +
-                      restoring.cast<Complex>();
+  const Matrix5cd s =
+      (-w * w) * (mass + added_mass).cast<Complex>() + Complex(0.0, w) * b.cast<Complex>() + restoring.cast<Complex>();
   const Eigen::FullPivLU<Matrix5cd> lu(s);
   if (!lu.isInvertible()) throw std::runtime_error("solve_motions: singular equations of motion");
   MotionResponse out;

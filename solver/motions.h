@@ -16,7 +16,7 @@ namespace driftstrip {
 /// Mass and its distribution.
 struct MassProperties {
   double mass_kg = 0;
-  Eigen::Vector3d cog_m = Eigen::Vector3d::Zero();   ///< (x_G, y_G, z_G) in hull axes
+  Eigen::Vector3d cog_m = Eigen::Vector3d::Zero();  ///< (x_G, y_G, z_G) in hull axes
   /// Inertia tensor about G, I_ij = Int (|r|^2 delta_ij - r_i r_j) dm with r measured from G.
   /// Off-diagonal entries are therefore MINUS the products of inertia (I_xy = -Int x y dm).
   Eigen::Matrix3d inertia_about_cog_kg_m2 = Eigen::Matrix3d::Zero();
@@ -26,14 +26,14 @@ struct MassProperties {
 struct HydrostaticData {
   double rho_kg_m3 = 1025.0;
   double g_m_s2 = 9.81;
-  double waterplane_area_m2 = 0;   ///< A_w
-  double int_x_dA_m3 = 0;          ///< Int_wp x dA
-  double int_y_dA_m3 = 0;          ///< Int_wp y dA
-  double int_x2_dA_m4 = 0;         ///< Int_wp x^2 dA (about the origin, not the flotation centre)
-  double int_y2_dA_m4 = 0;         ///< Int_wp y^2 dA
-  double int_xy_dA_m4 = 0;         ///< Int_wp x y dA (product; nonzero e.g. for a hull yawed in the frame)
-  double volume_m3 = 0;            ///< displaced volume V
-  Eigen::Vector3d centre_of_buoyancy_m = Eigen::Vector3d::Zero();   ///< (x_B, y_B, z_B)
+  double waterplane_area_m2 = 0;  ///< A_w
+  double int_x_dA_m3 = 0;         ///< Int_wp x dA
+  double int_y_dA_m3 = 0;         ///< Int_wp y dA
+  double int_x2_dA_m4 = 0;        ///< Int_wp x^2 dA (about the origin, not the flotation centre)
+  double int_y2_dA_m4 = 0;        ///< Int_wp y^2 dA
+  double int_xy_dA_m4 = 0;        ///< Int_wp x y dA (product; nonzero e.g. for a hull yawed in the frame)
+  double volume_m3 = 0;           ///< displaced volume V
+  Eigen::Vector3d centre_of_buoyancy_m = Eigen::Vector3d::Zero();  ///< (x_B, y_B, z_B)
 };
 
 /// 6x6 rigid-body mass matrix about the origin (surge..yaw).
@@ -74,7 +74,7 @@ struct MotionResponse {
   /// xi_j per unit wave amplitude: translations in m per m, rotations in rad per m
   /// (complex amplitude of Re(xi e^{+i omega_e t}), phase lead on the crest at the origin).
   Vector5cd xi = Vector5cd::Zero();
-  double added_roll_damping = 0;   ///< B44_add that was used
+  double added_roll_damping = 0;  ///< B44_add that was used
 
   /// Motion of one mode per unit wave amplitude. @param[in] m mode
   Complex operator[](Mode m) const { return xi(index(m)); }
@@ -84,7 +84,7 @@ struct MotionResponse {
 
 /// Options of solve_motions.
 struct MotionOptions {
-  double roll_damping_fraction = 0.0;   ///< zeta of additional_roll_damping (0: none)
+  double roll_damping_fraction = 0.0;  ///< zeta of additional_roll_damping (0: none)
 };
 
 /// Solve [-omega_e^2 (M + A) + i omega_e B + C] xi = F (time factor e^{+i omega_e t}) with Eigen's
@@ -97,9 +97,8 @@ struct MotionOptions {
 /// @param[in] wave wave condition (omega_e is used in the equation, k for the RAO)
 /// @param[in] opt options
 /// @throws std::runtime_error when the system matrix is singular
-MotionResponse solve_motions(const Matrix5d& mass, const Matrix5d& added_mass, const Matrix5d& damping,
-                             const Matrix5d& restoring, const Vector5cd& force, const WaveCondition& wave,
-                             const MotionOptions& opt = {});
+MotionResponse solve_motions(const Matrix5d& mass, const Matrix5d& added_mass, const Matrix5d& damping, const Matrix5d& restoring,
+                             const Vector5cd& force, const WaveCondition& wave, const MotionOptions& opt = {});
 
 /// Complex translation (surge, sway, heave) of the hull point r: xi_t + xi_r x r, with the surge
 /// DOF itself taken as zero (not modelled); its x component is the surge induced by the rotations.

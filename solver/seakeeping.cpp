@@ -134,8 +134,8 @@ void SeakeepingSolver::solve_into_cache(const std::vector<double>& omegas, int t
           out[f][k] = section.radiation(todo[f]);
           const RadiationSolution& r = out[f][k];
           if (!r.added_mass.allFinite() || !r.damping.allFinite() || !r.potential.allFinite())
-            throw std::runtime_error("non-finite section coefficients at stage 'section', station x = " + std::to_string(stations_[k].x_m) +
-                                     " m, omega_e = " + std::to_string(todo[f]) + " rad/s");
+            throw std::runtime_error("non-finite section coefficients at stage 'section', station x = " +
+                                     std::to_string(stations_[k].x_m) + " m, omega_e = " + std::to_string(todo[f]) + " rad/s");
         }
       } catch (...) {
         std::lock_guard<std::mutex> lock(failure_mutex);
@@ -187,7 +187,9 @@ std::vector<RadiationSolution> SeakeepingSolver::interpolate(double w) const {
     Eigen::Matrix3cd T = Eigen::Matrix3cd::Zero();
     for (std::size_t p = 0; p < r.panels.size(); ++p)
       for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) T(i, j) -= r.potential(static_cast<Eigen::Index>(p), j) * r.normal_velocity(static_cast<Eigen::Index>(p), i) * r.panels[p].length;
+        for (int j = 0; j < 3; ++j)
+          T(i, j) -= r.potential(static_cast<Eigen::Index>(p), j) * r.normal_velocity(static_cast<Eigen::Index>(p), i) *
+                     r.panels[p].length;
     r.added_mass = p_.bem.rho_kg_m3 * T.real();
     r.damping = -p_.bem.rho_kg_m3 * w * T.imag();
     r.wave_amplitude_plus = r.wave_number_1_m * r.kochin_plus.cwiseAbs();
@@ -248,7 +250,8 @@ ConditionResult SeakeepingSolver::solve(double speed, double heading_deg, double
     b_add_h(roll, roll) = additional_roll_damping(p_.roll_critical_fraction, c_h(roll, roll), m_h(roll, roll), a_h(roll, roll));
   }
   const Matrix5d b_add = travel_to_hull_matrix(b_add_h, -beta);  // hull -> travel: T B T^T
-  const MotionResponse resp = solve_motions(mass_, coef.added_mass, coef.damping + b_add, restoring_, exc.total, wave, MotionOptions{});
+  const MotionResponse resp =
+      solve_motions(mass_, coef.added_mass, coef.damping + b_add, restoring_, exc.total, wave, MotionOptions{});
   r.added_mass = coef.added_mass;
   r.damping = coef.damping;
   r.added_roll_damping = b_add_h(roll, roll);

@@ -19,13 +19,13 @@ namespace driftstrip {
 
 /// Everything fixed for one drift angle.
 struct SeakeepingProblem {
-  OffsetTable table;                 ///< cut at drift_deg, travel frame
-  int panels = 60;                   ///< panels per station (shared out between pieces)
-  BemOptions bem;                    ///< density, gravity, irregular-frequency removal
-  MassProperties mass_travel;        ///< about the origin, travel axes
-  HydrostaticData hydro_travel;      ///< waterplane and volume, travel axes
+  OffsetTable table;             ///< cut at drift_deg, travel frame
+  int panels = 60;               ///< panels per station (shared out between pieces)
+  BemOptions bem;                ///< density, gravity, irregular-frequency removal
+  MassProperties mass_travel;    ///< about the origin, travel axes
+  HydrostaticData hydro_travel;  ///< waterplane and volume, travel axes
   double roll_critical_fraction = 0.05;
-  double lpp_m = 0;                  ///< for lambda/L
+  double lpp_m = 0;  ///< for lambda/L
   bool transom_terms = true;
   /// Section solutions on a grid of this many encounter frequencies, interpolated between them,
   /// when a precompute asks for more distinct frequencies than that (0: always solve directly).
@@ -36,13 +36,13 @@ struct SeakeepingProblem {
 struct ConditionResult {
   double drift_deg = 0, heading_deg = 0, speed_m_s = 0, froude = 0;
   double omega_rad_s = 0, omega_e_rad_s = 0, wave_number_1_m = 0, wavelength_over_lpp = 0;
-  bool solved = false;               ///< false: skipped (see note)
-  std::string note;                  ///< why it was skipped, or a warning
-  Vector5cd motion_travel;           ///< at the centre of gravity, travel axes, per unit A (rad/m for rotations)
-  Vector5cd motion_hull;             ///< the same in hull axes
-  Vector5cd force_travel, force_hull;      ///< exciting forces/moments about the origin per unit A
+  bool solved = false;                 ///< false: skipped (see note)
+  std::string note;                    ///< why it was skipped, or a warning
+  Vector5cd motion_travel;             ///< at the centre of gravity, travel axes, per unit A (rad/m for rotations)
+  Vector5cd motion_hull;               ///< the same in hull axes
+  Vector5cd force_travel, force_hull;  ///< exciting forces/moments about the origin per unit A
   Vector5cd froude_krylov_travel, diffraction_travel;
-  Matrix5d added_mass, damping;      ///< 3D, travel axes, about the origin (damping without the roll addition)
+  Matrix5d added_mass, damping;  ///< 3D, travel axes, about the origin (damping without the roll addition)
   double added_roll_damping = 0;
 };
 
@@ -107,7 +107,7 @@ class SeakeepingSolver {
   void solve_into_cache(const std::vector<double>& omegas, int threads);
   /// Interpolated solutions at omega_e from the frequency grid (4-point Lagrange in omega).
   std::vector<RadiationSolution> interpolate(double omega_e) const;
-  std::vector<double> grid_;                           ///< sorted grid frequencies (empty: no grid)
+  std::vector<double> grid_;  ///< sorted grid frequencies (empty: no grid)
   SeakeepingProblem p_;
   std::vector<StripStation> stations_;
   Matrix5d mass_, restoring_;

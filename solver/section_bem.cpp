@@ -74,11 +74,11 @@ std::pair<Vector2d, Vector2d> closed_segment(const std::vector<Vector2d>& P, std
 /// Panels of all pieces plus, per piece, the node and normal arrays the Green integrator takes.
 /// Frequency-independent; the interior waterline points (whose number may depend on K) come from lid_points.
 struct Discretisation {
-  std::vector<Panel> panels;                      ///< all pieces, in order
-  std::vector<std::vector<Vector2d>> nodes;       ///< per piece (waterline ends snapped to z = 0)
-  std::vector<std::vector<Vector2d>> normals;     ///< per piece, per panel
-  std::vector<int> first_panel;                   ///< per piece, index of its first panel in `panels`
-  std::vector<double> wl_start, wl_beam;          ///< per piece, waterline [y_s, y_s + beam]
+  std::vector<Panel> panels;                   ///< all pieces, in order
+  std::vector<std::vector<Vector2d>> nodes;    ///< per piece (waterline ends snapped to z = 0)
+  std::vector<std::vector<Vector2d>> normals;  ///< per piece, per panel
+  std::vector<int> first_panel;                ///< per piece, index of its first panel in `panels`
+  std::vector<double> wl_start, wl_beam;       ///< per piece, waterline [y_s, y_s + beam]
 };
 
 /// Builds Frank's straight panels (one per pair of consecutive offset points).
@@ -190,8 +190,7 @@ std::vector<PanelMoments> panel_moments(const std::vector<Panel>& panels, double
     const Vector2d t = (p.end - p.start) / p.length;
     for (int k = 0; k < 2; ++k) {
       const double s = k == 0 ? 1.0 : -1.0;
-      exp_moments(cd(K * p.start.y(), s * K * p.start.x()), cd(K * t.y(), s * K * t.x()), p.length, m[i].I0[k],
-                  m[i].I1[k]);
+      exp_moments(cd(K * p.start.y(), s * K * p.start.x()), cd(K * t.y(), s * K * t.x()), p.length, m[i].I0[k], m[i].I1[k]);
     }
   }
   return m;
@@ -209,12 +208,12 @@ constexpr int kRad = 3;
 /// Everything computed at one frequency, internal e^{-i omega t} convention.
 struct InternalSolution {
   const Discretisation* disc = nullptr;
-  std::vector<Vector2d> lid;        ///< interior waterline points used
+  std::vector<Vector2d> lid;  ///< interior waterline points used
   double K = 0.0;
-  Eigen::MatrixXd normal_velocity;  ///< N x 3, n_j at midpoints
-  Eigen::MatrixXcd phi;             ///< N x (3 + number of diffraction problems)
+  Eigen::MatrixXd normal_velocity;    ///< N x 3, n_j at midpoints
+  Eigen::MatrixXcd phi;               ///< N x (3 + number of diffraction problems)
   std::vector<PanelMoments> moments;  ///< exact panel integrals of e^{K zeta +/- i K xi}
-  std::vector<int> directions;      ///< direction of each diffraction column
+  std::vector<int> directions;        ///< direction of each diffraction column
 };
 
 }  // namespace
@@ -225,7 +224,7 @@ struct InternalSolution {
 /// Geometry stage (detail::geometry_row) of a set of field points against every piece.
 struct RowBlock {
   std::vector<Vector2d> points;
-  int node_stride = 0, panel_stride = 0;  ///< total nodes, total panels
+  int node_stride = 0, panel_stride = 0;    ///< total nodes, total panels
   std::vector<double> half_log_r3, arg_mZ;  ///< rows x nodes
   std::vector<double> sg, dg;               ///< rows x panels
 };
@@ -236,7 +235,7 @@ struct SectionSolver::Impl {
   std::vector<detail::PolylineFrames> frames;  ///< per piece
   std::vector<int> node_offset;                ///< per piece, first node in the row arrays
   int total_nodes = 0;
-  RowBlock body;                               ///< panel midpoints (self panels set)
+  RowBlock body;                                        ///< panel midpoints (self panels set)
   std::map<std::pair<std::size_t, int>, RowBlock> lid;  ///< (piece, M) -> lid rows of that piece
 
   /// Fills the geometry stage of `points`; row r is the midpoint of panel self[r] (global index) or -1.
@@ -277,15 +276,15 @@ struct SectionSolver::Impl {
 namespace {
 
 /// Wave stage of a row block into rows [row0, row0 + rows) of A (double layer) and S (single layer).
-void wave_rows(const SectionSolver::Impl& s, const RowBlock& b, const std::vector<detail::PolylineWave>& waves,
-               int row0, SplitRows& A, SplitRows& S) {
+void wave_rows(const SectionSolver::Impl& s, const RowBlock& b, const std::vector<detail::PolylineWave>& waves, int row0,
+               SplitRows& A, SplitRows& S) {
   for (std::size_t r = 0; r < b.points.size(); ++r) {
     const int i = row0 + static_cast<int>(r);
     for (std::size_t pc = 0; pc < s.frames.size(); ++pc) {
       const int j0 = s.disc.first_panel[pc];
       const std::size_t no = r * b.node_stride + s.node_offset[pc], po = r * b.panel_stride + j0;
-      detail::wave_row(s.frames[pc], waves[pc], b.points[r], &b.half_log_r3[no], &b.arg_mZ[no], &b.sg[po],
-                       &b.dg[po], S.row_re(i) + j0, S.row_im(i) + j0, A.row_re(i) + j0, A.row_im(i) + j0);
+      detail::wave_row(s.frames[pc], waves[pc], b.points[r], &b.half_log_r3[no], &b.arg_mZ[no], &b.sg[po], &b.dg[po],
+                       S.row_re(i) + j0, S.row_im(i) + j0, A.row_re(i) + j0, A.row_im(i) + j0);
     }
   }
 }
@@ -452,8 +451,7 @@ RadiationSolution radiation_result(const InternalSolution& sol, double omega, co
 /// @param[in] omega  frequency.
 /// @param[in] opt    options.
 /// @return the excitation.
-SectionExcitation excitation_result(const InternalSolution& sol, int col, int dir, double omega,
-                                    const BemOptions& opt) {
+SectionExcitation excitation_result(const InternalSolution& sol, int col, int dir, double omega, const BemOptions& opt) {
   const Discretisation& d = *sol.disc;
   const int N = static_cast<int>(d.panels.size());
   const cd pref = -kI * omega * opt.rho_kg_m3;
@@ -553,8 +551,9 @@ void validate_section(const SectionGeometry& g) {
       area2 += a.x() * b.y() - b.x() * a.y();
     }
     if (area2 <= 0.0) {
-      fail(where + ": the contour runs from port to starboard (or encloses no area); points must be ordered "
-                   "from the starboard waterline point (smaller y) round the keel to the port waterline point");
+      fail(where +
+           ": the contour runs from port to starboard (or encloses no area); points must be ordered "
+           "from the starboard waterline point (smaller y) round the keel to the port waterline point");
     }
   }
   for (std::size_t p1 = 0; p1 < g.pieces.size(); ++p1) {
@@ -567,8 +566,8 @@ void validate_section(const SectionGeometry& g) {
           const auto [c, dd] = closed_segment(Q, j);
           if (segments_intersect(a, b, c, dd, tol)) {
             fail("pieces " + std::to_string(p1) + " and " + std::to_string(p2) + " intersect or touch (segment " +
-                 std::to_string(i) + " of piece " + std::to_string(p1) + " and segment " + std::to_string(j) +
-                 " of piece " + std::to_string(p2) + ")");
+                 std::to_string(i) + " of piece " + std::to_string(p1) + " and segment " + std::to_string(j) + " of piece " +
+                 std::to_string(p2) + ")");
           }
         }
       }
@@ -624,8 +623,7 @@ RadiationSolution solve_radiation(const SectionGeometry& g, double omega_rad_s, 
   return SectionSolver(g, opt).radiation(omega_rad_s);
 }
 
-SectionExcitation solve_beam_diffraction(const SectionGeometry& g, double omega_rad_s, int direction,
-                                         const BemOptions& opt) {
+SectionExcitation solve_beam_diffraction(const SectionGeometry& g, double omega_rad_s, int direction, const BemOptions& opt) {
   return SectionSolver(g, opt).diffraction(omega_rad_s, direction);
 }
 

@@ -100,8 +100,7 @@ struct SectionExcitation {
 /// @param[in] opt          options.
 /// @return Froude-Krylov, diffraction and total exciting force per unit wave amplitude.
 /// @throws std::invalid_argument for invalid geometry, omega or direction.
-SectionExcitation solve_beam_diffraction(const SectionGeometry& g, double omega_rad_s, int direction,
-                                         const BemOptions& opt);
+SectionExcitation solve_beam_diffraction(const SectionGeometry& g, double omega_rad_s, int direction, const BemOptions& opt);
 
 /// Added: radiation and both diffraction problems with ONE assembly and factorisation (the influence
 /// matrices do not depend on the right-hand side), for strip-theory loops.

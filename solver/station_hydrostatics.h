@@ -13,10 +13,10 @@ namespace driftstrip {
 /// Section properties below the waterline (polygons closed along z = 0).
 struct SectionProperties {
   double area_m2 = 0;
-  Eigen::Vector2d centroid_m = Eigen::Vector2d::Zero();   ///< (y, z) of the area centroid
-  double beam_m = 0;                                      ///< waterline breadth (sum over pieces)
-  double int_y_dl_m2 = 0;                                 ///< Int_wl y dy
-  double int_y2_dl_m3 = 0;                                ///< Int_wl y^2 dy
+  Eigen::Vector2d centroid_m = Eigen::Vector2d::Zero();  ///< (y, z) of the area centroid
+  double beam_m = 0;                                     ///< waterline breadth (sum over pieces)
+  double int_y_dl_m2 = 0;                                ///< Int_wl y dy
+  double int_y2_dl_m3 = 0;                               ///< Int_wl y^2 dy
 };
 
 /// Exact polygon properties of one section (shoelace formulas).

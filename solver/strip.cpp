@@ -95,8 +95,8 @@ struct PreparedSection {
   double weight_m = 0;
   bool empty = true;
   double area_m2 = 0;
-  Eigen::Matrix3cd t = Eigen::Matrix3cd::Zero();     ///< t_bc = omega_e^2 a_bc - i omega_e b_bc
-  Eigen::Matrix<Complex, Eigen::Dynamic, 3> psi;      ///< potentials, roll about the origin
+  Eigen::Matrix3cd t = Eigen::Matrix3cd::Zero();  ///< t_bc = omega_e^2 a_bc - i omega_e b_bc
+  Eigen::Matrix<Complex, Eigen::Dynamic, 3> psi;  ///< potentials, roll about the origin
   const std::vector<Panel>* panels = nullptr;
   const SectionGeometry* geometry = nullptr;
 };
@@ -106,17 +106,22 @@ struct PreparedHull {
   std::vector<PreparedSection> sections;
   std::vector<double> weights;
   double omega_e_rad_s = 0;
-  bool transom = false;   ///< transom terms active (option on and aftmost section nonzero)
+  bool transom = false;  ///< transom terms active (option on and aftmost section nonzero)
 };
 
 /// Base 2D mode (0 sway, 1 heave, 2 roll) of a 3D mode. @param[in] j mode
 int base_mode(Mode j) {
   switch (j) {
-    case Mode::Sway: return 0;
-    case Mode::Heave: return 1;
-    case Mode::Roll: return 2;
-    case Mode::Pitch: return 1;
-    case Mode::Yaw: return 0;
+    case Mode::Sway:
+      return 0;
+    case Mode::Heave:
+      return 1;
+    case Mode::Roll:
+      return 2;
+    case Mode::Pitch:
+      return 1;
+    case Mode::Yaw:
+      return 0;
   }
   return 0;
 }
@@ -176,7 +181,7 @@ void check_coefficients_match_potentials(const RadiationSolution& s, double rho)
       for (int j = 0; j < 3; ++j) integral(k, j) += s.potential(i, j) * s.normal_velocity(i, k) * s.panels[p].length;
   }
   const double w = s.omega_rad_s;
-  const Eigen::Matrix3cd from_potentials = -rho * w * w * integral;   // = omega^2 a - i omega b
+  const Eigen::Matrix3cd from_potentials = -rho * w * w * integral;  // = omega^2 a - i omega b
   const Eigen::Matrix3cd given = (w * w) * s.added_mass.cast<Complex>() - kI * w * s.damping.cast<Complex>();
   if ((from_potentials - given).norm() > 1e-8 * given.norm()) {
     std::ostringstream os;
@@ -191,8 +196,7 @@ void check_coefficients_match_potentials(const RadiationSolution& s, double rho)
 /// @param[in] stations stations @param[in] sections solutions @param[in] opt options
 PreparedHull prepare(const std::vector<StripStation>& stations, const std::vector<RadiationSolution>& sections,
                      const StripOptions& opt) {
-  if (stations.size() != sections.size())
-    throw std::invalid_argument("strip: stations and section solutions differ in number");
+  if (stations.size() != sections.size()) throw std::invalid_argument("strip: stations and section solutions differ in number");
   if (stations.size() < 2) throw std::invalid_argument("strip: need at least two stations");
   std::vector<std::size_t> order(stations.size());
   std::iota(order.begin(), order.end(), 0);
@@ -376,9 +380,8 @@ std::vector<RadiationSolution> solve_stations(const std::vector<StripStation>& s
   return out;
 }
 
-StripCoefficients strip_coefficients(const std::vector<StripStation>& stations,
-                                     const std::vector<RadiationSolution>& sections, double speed_m_s,
-                                     const StripOptions& opt) {
+StripCoefficients strip_coefficients(const std::vector<StripStation>& stations, const std::vector<RadiationSolution>& sections,
+                                     double speed_m_s, const StripOptions& opt) {
   const PreparedHull hull = prepare(stations, sections, opt);
   const double w = hull.omega_e_rad_s;
   const double u = speed_m_s;
@@ -388,16 +391,16 @@ StripCoefficients strip_coefficients(const std::vector<StripStation>& stations,
     if (s.empty) continue;
     for (Mode j : kAllModes)
       for (Mode k : kAllModes)
-        t3(index(j), index(k)) += hull.weights[i] * potential_factor(j, s.x_m, -u, w) *
-                                  potential_factor(k, s.x_m, u, w) * s.t(base_mode(j), base_mode(k));
+        t3(index(j), index(k)) += hull.weights[i] * potential_factor(j, s.x_m, -u, w) * potential_factor(k, s.x_m, u, w) *
+                                  s.t(base_mode(j), base_mode(k));
   }
   if (hull.transom) {
     // STF transom terms: (U/(i omega_e)) w_j(x_A) c_k(x_A; U) t^A (derivation (4)).
     const PreparedSection& a = hull.sections.front();
     for (Mode j : kAllModes)
       for (Mode k : kAllModes)
-        t3(index(j), index(k)) += u / (kI * w) * normal_weight(j, a.x_m) * potential_factor(k, a.x_m, u, w) *
-                                  a.t(base_mode(j), base_mode(k));
+        t3(index(j), index(k)) +=
+            u / (kI * w) * normal_weight(j, a.x_m) * potential_factor(k, a.x_m, u, w) * a.t(base_mode(j), base_mode(k));
   }
   StripCoefficients c;
   c.omega_e_rad_s = w;
@@ -408,9 +411,8 @@ StripCoefficients strip_coefficients(const std::vector<StripStation>& stations,
   return c;
 }
 
-WaveExcitation strip_excitation(const std::vector<StripStation>& stations,
-                                const std::vector<RadiationSolution>& sections, const WaveCondition& wave,
-                                const StripOptions& opt) {
+WaveExcitation strip_excitation(const std::vector<StripStation>& stations, const std::vector<RadiationSolution>& sections,
+                                const WaveCondition& wave, const StripOptions& opt) {
   const PreparedHull hull = prepare(stations, sections, opt);
   if (!(wave.omega_e_rad_s > 0)) throw std::invalid_argument("strip_excitation: omega_e must be > 0");
   if (std::abs(hull.omega_e_rad_s - wave.omega_e_rad_s) > 1e-9 * wave.omega_e_rad_s)
@@ -426,7 +428,7 @@ WaveExcitation strip_excitation(const std::vector<StripStation>& stations,
   for (std::size_t i = 0; i < hull.sections.size(); ++i) {
     const PreparedSection& s = hull.sections[i];
     if (s.empty) continue;
-    const Complex phase = std::exp(Complex(0.0, -k * s.x_m * cos_chi));   // e^{-i k x cos chi}
+    const Complex phase = std::exp(Complex(0.0, -k * s.x_m * cos_chi));  // e^{-i k x cos chi}
     // (5) FK_b(x) = -rho g e^{-ikx cos chi} Int n_b e^{kz - iky sin chi} dl
     const Eigen::Vector3cd fk = (-rho * g) * phase * froude_krylov_contour_integral(*s.geometry, k, sin_chi);
     // (6) D_b(x) = -omega e^{-ikx cos chi} Int psi_b (i n_z + n_y sin chi) e^{kz - iky sin chi} dl

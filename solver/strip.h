@@ -26,8 +26,8 @@ namespace driftstrip {
 
 /// One strip station: the section contour at longitudinal position x.
 struct StripStation {
-  double x_m = 0;             ///< longitudinal position (x forward, origin midship)
-  SectionGeometry geometry;   ///< section below the calm waterline, may be asymmetric or empty
+  double x_m = 0;            ///< longitudinal position (x forward, origin midship)
+  SectionGeometry geometry;  ///< section below the calm waterline, may be asymmetric or empty
   /// Length of hull the station stands for (integration weight, m). When every station has a
   /// positive weight the integrals along x are sum_i weight_i f(x_i) (e.g. the midpoint rule of
   /// the offset table's strips, geometry/offset_table.h); otherwise the trapezoid rule over x.
@@ -36,8 +36,8 @@ struct StripStation {
 
 /// Options of the strip summation.
 struct StripOptions {
-  double rho_kg_m3 = 1025.0;   ///< water density; must equal the one the section solutions used
-  double g_m_s2 = 9.81;        ///< gravity; must equal the one the section solutions used
+  double rho_kg_m3 = 1025.0;  ///< water density; must equal the one the section solutions used
+  double g_m_s2 = 9.81;       ///< gravity; must equal the one the section solutions used
   /// Add STF's transom (aft-end) terms when the aftmost station has a nonzero section.
   bool transom_terms = true;
   /// Use the symmetric part (a + a^T)/2, (b + b^T)/2 of each 2D section's 3x3 matrices. 2D
@@ -51,17 +51,17 @@ struct StripOptions {
 struct StripCoefficients {
   double omega_e_rad_s = 0;
   double speed_m_s = 0;
-  Matrix5d added_mass = Matrix5d::Zero();   ///< A_jk, indices by Mode, about the origin
-  Matrix5d damping = Matrix5d::Zero();      ///< B_jk
-  bool transom_applied = false;             ///< true when the transom terms were added
+  Matrix5d added_mass = Matrix5d::Zero();  ///< A_jk, indices by Mode, about the origin
+  Matrix5d damping = Matrix5d::Zero();     ///< B_jk
+  bool transom_applied = false;            ///< true when the transom terms were added
 };
 
 /// Exciting forces and moments per unit wave amplitude A, about the origin.
 struct WaveExcitation {
   WaveCondition wave;
-  Vector5cd froude_krylov = Vector5cd::Zero();   ///< incident-wave pressure part (STF f_j)
-  Vector5cd diffraction = Vector5cd::Zero();     ///< diffraction part via radiation potentials (STF h_j)
-  Vector5cd total = Vector5cd::Zero();           ///< froude_krylov + diffraction
+  Vector5cd froude_krylov = Vector5cd::Zero();  ///< incident-wave pressure part (STF f_j)
+  Vector5cd diffraction = Vector5cd::Zero();    ///< diffraction part via radiation potentials (STF h_j)
+  Vector5cd total = Vector5cd::Zero();          ///< froude_krylov + diffraction
   bool transom_applied = false;
 };
 
@@ -84,9 +84,8 @@ std::vector<RadiationSolution> solve_stations(const std::vector<StripStation>& s
 /// @throws std::invalid_argument on size mismatch, duplicate x, solutions at different frequencies,
 ///         normals that are not the panels' (roll_axis_of), or section a, b that do not match
 ///         -rho Int psi n dl with opt.rho_kg_m3 (density differs from the BEM's)
-StripCoefficients strip_coefficients(const std::vector<StripStation>& stations,
-                                     const std::vector<RadiationSolution>& sections, double speed_m_s,
-                                     const StripOptions& opt = {});
+StripCoefficients strip_coefficients(const std::vector<StripStation>& stations, const std::vector<RadiationSolution>& sections,
+                                     double speed_m_s, const StripOptions& opt = {});
 
 /// Froude-Krylov and diffraction exciting forces per unit wave amplitude (STF's F_j with f_j and
 /// h_j; F5 and F6 with the U/(i omega_e) terms; transom terms).
@@ -96,9 +95,8 @@ StripCoefficients strip_coefficients(const std::vector<StripStation>& stations,
 /// @param[in] opt options
 /// @throws std::invalid_argument as strip_coefficients, or when the sections were solved at
 ///         another frequency than wave.omega_e_rad_s
-WaveExcitation strip_excitation(const std::vector<StripStation>& stations,
-                                const std::vector<RadiationSolution>& sections, const WaveCondition& wave,
-                                const StripOptions& opt = {});
+WaveExcitation strip_excitation(const std::vector<StripStation>& stations, const std::vector<RadiationSolution>& sections,
+                                const WaveCondition& wave, const StripOptions& opt = {});
 
 // ---- lower-level pieces, exposed for tests --------------------------------------------------
 

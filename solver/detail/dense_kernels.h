@@ -58,7 +58,6 @@ struct SplitCols {
   const double* col_im(int c) const { return im.data() + static_cast<std::size_t>(c) * rows; }
 };
 
-
 /// Lower triangle of the Hermitian normal matrix G = A^H A (n x n, column-major split, G(k, j) at j n + k,
 /// k >= j), as a sum of rank-4 updates over the rows of A (contiguous axpy over k, no dot-product chains).
 /// @param[in]  A       m x n, row-major split.

@@ -25,13 +25,13 @@ enum class Method { kSeries, kContinuedFraction, kAsymptotic };
 /// @param[in] r2  |z|^2 (squared, so that the hot path needs no hypot).
 /// @return the method to use.
 inline Method choose_method(double x, double r2) {
-  if (r2 <= 4.0) return Method::kSeries;                        // |z| <= 2: cancellation <= e^2/(2 E1(2)) eps
-  if (r2 <= 16.0 && x <= 0.0) return Method::kSeries;           // |z| <= 4, arg z >= 90 deg
+  if (r2 <= 4.0) return Method::kSeries;               // |z| <= 2: cancellation <= e^2/(2 E1(2)) eps
+  if (r2 <= 16.0 && x <= 0.0) return Method::kSeries;  // |z| <= 4, arg z >= 90 deg
   const double r = std::sqrt(r2);
-  if (r <= 4.0 && x <= 0.5 * r) return Method::kSeries;         // arg z >= 60 deg
-  if (r <= 6.0 && x <= 0.0) return Method::kSeries;             // arg z >= 90 deg
-  if (r <= 10.0 && x <= -0.5 * r) return Method::kSeries;       // arg z >= 120 deg
-  if (r < 40.0 && x <= -0.866 * r) return Method::kSeries;      // arg z >= 150 deg
+  if (r <= 4.0 && x <= 0.5 * r) return Method::kSeries;           // arg z >= 60 deg
+  if (r <= 6.0 && x <= 0.0) return Method::kSeries;               // arg z >= 90 deg
+  if (r <= 10.0 && x <= -0.5 * r) return Method::kSeries;         // arg z >= 120 deg
+  if (r < 40.0 && x <= -0.866 * r) return Method::kSeries;        // arg z >= 150 deg
   if (r >= 40.0 && x <= -0.9848 * r) return Method::kAsymptotic;  // arg z >= 170 deg
   return Method::kContinuedFraction;
 }
@@ -39,8 +39,8 @@ inline Method choose_method(double x, double r2) {
 /// Tables for the power series of Ein: coefficients c_n = (-1)^{n+1}/(n n!) (A&S 5.1.11) and, per bucket
 /// of |z| of width 1/4, the number of Horner steps per chain J such that the omitted terms
 /// |z|^n/(n n!), n > 4J, are below 1e-17 min(|z|, 1) (relative to |Ein| ~ |z| for small |z|).
-inline constexpr int kMaxDegree = 168;   // 4 * 42; enough for |z| < 40 (the series region)
-inline constexpr int kBuckets = 161;     // |z| in [0, 40] in steps of 1/4
+inline constexpr int kMaxDegree = 168;  // 4 * 42; enough for |z| < 40 (the series region)
+inline constexpr int kBuckets = 161;    // |z| in [0, 40] in steps of 1/4
 struct SeriesTables {
   double c[kMaxDegree + 1];
   int steps[kBuckets];
@@ -115,8 +115,7 @@ inline std::complex<double> ein_series(std::complex<double> z) {
 /// @param[in] exp_z  e^z.
 /// @param[in] log_z  ln z on the same side of the cut as E1.
 /// @return e^z E1(z) + ln z.
-inline std::complex<double> exp_e1_plus_log(std::complex<double> z, std::complex<double> exp_z,
-                                            std::complex<double> log_z) {
+inline std::complex<double> exp_e1_plus_log(std::complex<double> z, std::complex<double> exp_z, std::complex<double> log_z) {
   const double r2 = std::norm(z);
   if (r2 < 1e300 && choose_method(z.real(), r2) == Method::kSeries) {
     // E1 = -gamma - ln z + Ein  =>  e^z E1 + ln z = e^z (Ein - gamma) + (1 - e^z) ln z   (A&S 5.1.11)
@@ -124,8 +123,7 @@ inline std::complex<double> exp_e1_plus_log(std::complex<double> z, std::complex
     const double er = exp_z.real(), ei = exp_z.imag();
     const double lr = log_z.real(), li = log_z.imag();
     // Written out: std::complex operator* carries a NaN-recovery branch that is not needed here.
-    return {er * e.real() - ei * e.imag() + (1.0 - er) * lr + ei * li,
-            er * e.imag() + ei * e.real() + (1.0 - er) * li - ei * lr};
+    return {er * e.real() - ei * e.imag() + (1.0 - er) * lr + ei * li, er * e.imag() + ei * e.real() + (1.0 - er) * li - ei * lr};
   }
   return exp_e1(z) + log_z;
 }

@@ -60,8 +60,8 @@ PolylineWave make_wave(const PolylineFrames& f, double K);
 /// @param[out] arg_mZ       per node, arg(-Z) in [pi/2, pi].
 /// @param[out] sg           per panel, int (log r1 + log r3) ds.
 /// @param[out] dg           per panel, int d(log r1 + log r3)/dn_q ds.
-void geometry_row(const PolylineFrames& f, const Eigen::Vector2d& p, int self_panel, double* half_log_r3,
-                  double* arg_mZ, double* sg, double* dg);
+void geometry_row(const PolylineFrames& f, const Eigen::Vector2d& p, int self_panel, double* half_log_r3, double* arg_mZ,
+                  double* sg, double* dg);
 
 /// Wave stage for field point p: adds the regular part to the geometry-stage values.
 /// @param[in]  f, w                 frames and per-frequency data.
@@ -71,8 +71,7 @@ void geometry_row(const PolylineFrames& f, const Eigen::Vector2d& p, int self_pa
 /// @param[out] g_re, g_im           per panel, int G ds.
 /// @param[out] d_re, d_im           per panel, int dG/dn_q ds.
 void wave_row(const PolylineFrames& f, const PolylineWave& w, const Eigen::Vector2d& p, const double* half_log_r3,
-              const double* arg_mZ, const double* sg, const double* dg, double* g_re, double* g_im, double* d_re,
-              double* d_im);
+              const double* arg_mZ, const double* sg, const double* dg, double* g_re, double* g_im, double* d_re, double* d_im);
 
 }  // namespace detail
 }  // namespace driftstrip

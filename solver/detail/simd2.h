@@ -30,7 +30,10 @@ struct V2 {
   static constexpr int kWidth = 2;
   static V2 load(const double* p) { return {p[0], p[1]}; }
   static V2 set1(double x) { return {x, x}; }
-  void store(double* p) const { p[0] = a; p[1] = b; }
+  void store(double* p) const {
+    p[0] = a;
+    p[1] = b;
+  }
   double sum() const { return a + b; }
 };
 inline V2 operator+(V2 x, V2 y) { return {x.a + y.a, x.b + y.b}; }

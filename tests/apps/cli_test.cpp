@@ -42,9 +42,9 @@ TEST(Cli, CheckSr108) {
 TEST(Cli, HydrostaticsJsonHasTheDocumentedKeys) {
   const RunResult r = run("hydrostatics " + kSr108 + " --draft 9.5 --lpp 175 --json");
   ASSERT_EQ(r.status, 0) << r.out;
-  for (const char* key : {"volume_m3", "center_of_buoyancy_m", "waterplane_area_m2", "center_of_flotation_m", "bm_transverse_m",
-                          "bm_longitudinal_m", "block_coefficient", "waterline_length_m", "waterline_breadth_m",
-                          "wetted_surface_m2"})
+  for (const char* key :
+       {"volume_m3", "center_of_buoyancy_m", "waterplane_area_m2", "center_of_flotation_m", "bm_transverse_m",
+        "bm_longitudinal_m", "block_coefficient", "waterline_length_m", "waterline_breadth_m", "wetted_surface_m2"})
     EXPECT_NE(r.out.find(std::string("\"") + key + "\""), std::string::npos) << key;
 }
 
@@ -89,10 +89,12 @@ TEST(Cli, OffsetsRefuseBadArgumentsAndLeaveNoFile) {
 
 /// A small valid case around meshes/wigley3.stl; `edit` replaces one line.
 std::string write_case(const std::string& name, const std::string& from, const std::string& to) {
-  std::string text = std::string("[hull]\nmesh = \"") + DRIFTSTRIP_SOURCE_DIR + "/meshes/wigley3.stl\"\ndraft_m = 0.1875\nlpp_m = 3.0\n"
-                     "[mass]\nkg_m = 0.12\nradius_of_gyration_m = { roll = 0.1, pitch = 0.75, yaw = 0.75 }\n"
-                     "[environment]\nrho_kg_m3 = 1000\n[sections]\nstations = 8\npanels = 20\n"
-                     "[conditions]\nfroude = [0.2]\nheading_deg = [180, 135]\nwavelength_over_lpp = { from = 0.8, to = 2.0, count = 4 }\n";
+  std::string text =
+      std::string("[hull]\nmesh = \"") + DRIFTSTRIP_SOURCE_DIR +
+      "/meshes/wigley3.stl\"\ndraft_m = 0.1875\nlpp_m = 3.0\n"
+      "[mass]\nkg_m = 0.12\nradius_of_gyration_m = { roll = 0.1, pitch = 0.75, yaw = 0.75 }\n"
+      "[environment]\nrho_kg_m3 = 1000\n[sections]\nstations = 8\npanels = 20\n"
+      "[conditions]\nfroude = [0.2]\nheading_deg = [180, 135]\nwavelength_over_lpp = { from = 0.8, to = 2.0, count = 4 }\n";
   if (!from.empty()) {
     const auto p = text.find(from);
     EXPECT_NE(p, std::string::npos) << from;
@@ -110,14 +112,16 @@ TEST(Cli, SolveWritesTheDocumentedOutputs) {
   std::filesystem::remove_all(out);
   const RunResult r = run("solve " + write_case("ok.toml", "", "") + " -o " + out);
   ASSERT_EQ(r.status, 0) << r.out;
-  for (const char* f : {"raos.csv", "excitation.csv", "coefficients.csv", "summary.json", "offsets/beta_0.off", "offsets/body_plan.svg",
-                        "plots/rao_heave_heading180_fn0.200_travel.svg"})
+  for (const char* f : {"raos.csv", "excitation.csv", "coefficients.csv", "summary.json", "offsets/beta_0.off",
+                        "offsets/body_plan.svg", "plots/rao_heave_heading180_fn0.200_travel.svg"})
     EXPECT_TRUE(std::filesystem::exists(out + "/" + f)) << f;
   std::ifstream in(out + "/raos.csv");
   std::string line;
   std::getline(in, line);
   std::getline(in, line);
-  EXPECT_EQ(line, "drift_deg,heading_deg,froude,speed_m_s,omega_rad_s,omega_e_rad_s,wavelength_over_lpp,frame,mode,amplitude,phase_deg,amplitude_nondim");
+  EXPECT_EQ(line,
+            "drift_deg,heading_deg,froude,speed_m_s,omega_rad_s,omega_e_rad_s,wavelength_over_lpp,frame,mode,amplitude,phase_deg,"
+            "amplitude_nondim");
   int rows = 0;
   while (std::getline(in, line)) {
     ++rows;
@@ -144,7 +148,10 @@ TEST(Cli, SolveFromAnOffsetTableMatchesTheMeshSolve) {
   // (24 stations on this pointed Wigley hull: about 1 %; with 8 stations it is 3-6 %).
   const std::string dir = ::testing::TempDir();
   const std::string off = dir + "/w3_beta5.off";
-  ASSERT_EQ(run("offsets " + std::string(DRIFTSTRIP_SOURCE_DIR) + "/meshes/wigley3.stl --draft 0.1875 --drift 5 --stations 24 -o " + off).status, 0);
+  ASSERT_EQ(run("offsets " + std::string(DRIFTSTRIP_SOURCE_DIR) +
+                "/meshes/wigley3.stl --draft 0.1875 --drift 5 --stations 24 -o " + off)
+                .status,
+            0);
   const std::string from_mesh = write_case("m5.toml", "froude = [0.2]", "froude = [0.2]\ndrift_deg = [5]");
   {
     std::ifstream in(from_mesh);
@@ -225,8 +232,8 @@ TEST(Cli, BadCaseFilesNameTheKeyAndLeaveNoOutput) {
 TEST(Cli, InterruptLeavesNoOutput) {
   const std::string out = ::testing::TempDir() + "/driftstrip_solve_int";
   std::filesystem::remove_all(out);
-  const std::string cmd = std::string(DRIFTSTRIP_EXE) + " solve " + DRIFTSTRIP_SOURCE_DIR + "/examples/sr108_drift.toml -o " + out +
-                          " --threads 1 >/dev/null 2>&1 & pid=$!; sleep 0.5; kill -INT $pid; wait $pid; echo $?";
+  const std::string cmd = std::string(DRIFTSTRIP_EXE) + " solve " + DRIFTSTRIP_SOURCE_DIR + "/examples/sr108_drift.toml -o " +
+                          out + " --threads 1 >/dev/null 2>&1 & pid=$!; sleep 0.5; kill -INT $pid; wait $pid; echo $?";
   std::unique_ptr<FILE, int (*)(FILE*)> p(popen(cmd.c_str(), "r"), pclose);
   char buf[64] = {};
   ASSERT_NE(fgets(buf, sizeof buf, p.get()), nullptr);

@@ -24,7 +24,8 @@ struct Sr108 {
     // Mass data of ../shared/hulls/SOURCES.md (VERES input): KG 9.55 m, kxx 8.331 m, kyy = kzz 42 m.
     mass.mass_kg = 1025 * h.volume_m3;
     mass.cog_m = Eigen::Vector3d(h.center_of_buoyancy_m.x(), 0, 9.55 - zw);
-    mass.inertia_about_cog_kg_m2 = mass.mass_kg * Eigen::Vector3d(8.331 * 8.331, 42.0 * 42.0, 42.0 * 42.0).asDiagonal().toDenseMatrix();
+    mass.inertia_about_cog_kg_m2 =
+        mass.mass_kg * Eigen::Vector3d(8.331 * 8.331, 42.0 * 42.0, 42.0 * 42.0).asDiagonal().toDenseMatrix();
     opt.stations = 16;
     opt.panels = 30;
     opt.lpp_m = 175;
@@ -129,7 +130,8 @@ TEST(Drift, AtZeroSpeedAnObliqueCutSeesTheWaveAtChiPlusBeta) {
       const double heave = std::abs(b.motion_hull(1)), pitch = std::abs(b.motion_hull(3)) / b.wave_number_1_m;
       const double scale = std::max(heave, pitch);
       EXPECT_NEAR(std::abs(a.motion_hull(1)), heave, 0.02 * scale) << "heave, chi " << chi << " lambda/L " << r;
-      EXPECT_NEAR(std::abs(a.motion_hull(3)) / a.wave_number_1_m, pitch, 0.02 * scale) << "pitch, chi " << chi << " lambda/L " << r;
+      EXPECT_NEAR(std::abs(a.motion_hull(3)) / a.wave_number_1_m, pitch, 0.02 * scale)
+          << "pitch, chi " << chi << " lambda/L " << r;
     }
 }
 
@@ -152,7 +154,8 @@ TEST(Drift, FrequencyGridInterpolationMatchesDirectSolves) {
       Vector5cd na = a.motion_hull, nb = b.motion_hull;
       for (int j = 2; j < 5; ++j) na(j) /= a.wave_number_1_m, nb(j) /= b.wave_number_1_m;
       const double scale = na.cwiseAbs().maxCoeff();
-      for (int j = 0; j < 5; ++j) EXPECT_NEAR(std::abs(nb(j)), std::abs(na(j)), 1e-4 * scale) << "chi " << chi << " lambda/L " << r << " mode " << j;
+      for (int j = 0; j < 5; ++j)
+        EXPECT_NEAR(std::abs(nb(j)), std::abs(na(j)), 1e-4 * scale) << "chi " << chi << " lambda/L " << r << " mode " << j;
     }
 }
 

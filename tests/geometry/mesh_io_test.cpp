@@ -18,7 +18,9 @@ namespace fs = std::filesystem;
 
 class TempDir {
  public:
-  TempDir() : path_(fs::temp_directory_path() / ("driftstrip_io_" + std::to_string(::getpid()))) { fs::create_directories(path_); }
+  TempDir() : path_(fs::temp_directory_path() / ("driftstrip_io_" + std::to_string(::getpid()))) {
+    fs::create_directories(path_);
+  }
   ~TempDir() { fs::remove_all(path_); }
   std::string file(const std::string& name) const { return (path_ / name).string(); }
 
@@ -43,10 +45,11 @@ TEST(MeshIo, SameHydrostaticsInEveryFormatAndFrame) {
   mm.unit = LengthUnit::Millimetre;
   MeshFrame yup;
   yup.up = 'y';
-  const std::vector<Case> cases = {{"a.obj", MeshFormat::Obj, 1, false, {}},       {"a.ply", MeshFormat::Ply, 1, false, {}},
-                                   {"a.off", MeshFormat::Off, 1, false, {}},       {"b.stl", MeshFormat::StlBinary, 1, false, {}},
-                                   {"t.stl", MeshFormat::StlAscii, 1, false, {}},  {"mm.stl", MeshFormat::StlBinary, 1000, false, mm},
-                                   {"yup.obj", MeshFormat::Obj, 1, true, yup}};
+  const std::vector<Case> cases = {
+      {"a.obj", MeshFormat::Obj, 1, false, {}},      {"a.ply", MeshFormat::Ply, 1, false, {}},
+      {"a.off", MeshFormat::Off, 1, false, {}},      {"b.stl", MeshFormat::StlBinary, 1, false, {}},
+      {"t.stl", MeshFormat::StlAscii, 1, false, {}}, {"mm.stl", MeshFormat::StlBinary, 1000, false, mm},
+      {"yup.obj", MeshFormat::Obj, 1, true, yup}};
   for (const auto& c : cases) {
     TriangleMesh m = ref.mesh;
     for (auto& v : m.vertices) {

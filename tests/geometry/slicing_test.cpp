@@ -124,7 +124,8 @@ TEST(Slicing, DriftedWigleyMatchesTheAnalyticSurface) {
           const auto w = wigley_interval(h, beta, s.x_m, z);
           if (!std::isnan(w[0])) area += (w[1] - w[0]) * 0.5 * h.draft_m / nz;
         }
-      EXPECT_NEAR(s.area_m2() / area, 1.0, 1e-3) << "beta " << beta_deg << " x " << s.x_m << " area " << area << " of max " << amax;
+      EXPECT_NEAR(s.area_m2() / area, 1.0, 1e-3)
+          << "beta " << beta_deg << " x " << s.x_m << " area " << area << " of max " << amax;
     }
   }
 }

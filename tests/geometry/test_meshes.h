@@ -23,12 +23,12 @@ inline TriangleMesh box_mesh(double L, double B, double D, int n = 1, double x0 
   };
   const Eigen::Vector3d o(x0, -B / 2, 0), ex(L, 0, 0), ey(0, B, 0), ez(0, 0, D);
   // u x v points outward on each face
-  quad_grid(o, ey, ex);                 // bottom, normal -z
-  quad_grid(o + ez, ex, ey);            // deck, +z
-  quad_grid(o, ex, ez);                 // starboard y = -B/2, normal -y
-  quad_grid(o + ey, ez, ex);            // port, +y
-  quad_grid(o, ez, ey);                 // aft end, -x
-  quad_grid(o + ex, ey, ez);            // forward end, +x
+  quad_grid(o, ey, ex);       // bottom, normal -z
+  quad_grid(o + ez, ex, ey);  // deck, +z
+  quad_grid(o, ex, ez);       // starboard y = -B/2, normal -y
+  quad_grid(o + ey, ez, ex);  // port, +y
+  quad_grid(o, ez, ey);       // aft end, -x
+  quad_grid(o + ex, ey, ez);  // forward end, +x
   weld_vertices(m);
   return m;
 }

@@ -62,8 +62,8 @@ TEST(Green2d, NotesWaveTable) {
 TEST(Green2d, SplitEqualsNotesForm) {
   // G = log(r1/r3) + W  (theory-notes §2.2, second line) must equal log r1 + log r3 + G_reg.
   const double K = 1.3;
-  const Vector2d pts[][2] = {{{0.2, -0.5}, {1.1, -0.3}}, {{0.0, -1e-4}, {1e-4, -2e-4}}, {{-3.0, -2.0}, {4.0, -0.1}},
-                             {{0.5, 0.0}, {0.5, -0.7}}};
+  const Vector2d pts[][2] = {
+      {{0.2, -0.5}, {1.1, -0.3}}, {{0.0, -1e-4}, {1e-4, -2e-4}}, {{-3.0, -2.0}, {4.0, -0.1}}, {{0.5, 0.0}, {0.5, -0.7}}};
   for (const auto& pq : pts) {
     const Vector2d p = pq[0], q = pq[1];
     const double r1 = (p - q).norm(), r3 = (p - Vector2d(q.x(), -q.y())).norm();
@@ -94,8 +94,8 @@ TEST(Green2d, Reciprocity) {
 
 TEST(Green2d, GradientsMatchFiniteDifferences) {
   const double K = 1.7, h = 1e-6;
-  const Vector2d pairs[][2] = {{{0.2, -0.5}, {1.1, -0.3}}, {{0.0, -0.02}, {0.03, -0.01}}, {{-2.0, -1.5}, {1.0, -0.2}},
-                               {{0.5, -0.3}, {0.5 + 1e-9, -0.8}}};
+  const Vector2d pairs[][2] = {
+      {{0.2, -0.5}, {1.1, -0.3}}, {{0.0, -0.02}, {0.03, -0.01}}, {{-2.0, -1.5}, {1.0, -0.2}}, {{0.5, -0.3}, {0.5 + 1e-9, -0.8}}};
   for (const auto& pq : pairs) {
     const Vector2d p = pq[0], q = pq[1];
     const GreenPoint g = green2d(p, q, K);
@@ -118,8 +118,8 @@ TEST(Green2d, RegularPartIsHarmonic) {
   for (const Vector2d& q : {Vector2d(0.3, -0.4), Vector2d(1.5, -0.1), Vector2d(-0.2, -1.3)}) {
     const Vector2d p(0.0, -0.2);
     auto f = [&](const Vector2d& x) { return green2d(p, x, K).split.regular; };
-    const cd lap = (f(q + Vector2d(h, 0)) + f(q - Vector2d(h, 0)) + f(q + Vector2d(0, h)) + f(q - Vector2d(0, h)) -
-                    4.0 * f(q)) / (h * h);
+    const cd lap =
+        (f(q + Vector2d(h, 0)) + f(q - Vector2d(h, 0)) + f(q + Vector2d(0, h)) + f(q - Vector2d(0, h)) - 4.0 * f(q)) / (h * h);
     EXPECT_LT(std::abs(lap), 1e-4 * K * K) << q.transpose();
   }
 }
@@ -156,10 +156,8 @@ TEST(Green2d, ContinuousAcrossVerticalThroughSource) {
 
 /// Adaptive 10-point Gauss-Legendre on [s0, s1]: bisects until two levels agree to tol.
 cd adaptive_gauss(const std::function<cd(double)>& f, double s0, double s1, double tol, int depth = 0) {
-  static const double x[5] = {0.1488743389816312, 0.4333953941292472, 0.6794095682990244, 0.8650633666889845,
-                              0.9739065285171717};
-  static const double w[5] = {0.2955242247147529, 0.2692667193099963, 0.2190863625159820, 0.1494513491505806,
-                              0.0666713443086881};
+  static const double x[5] = {0.1488743389816312, 0.4333953941292472, 0.6794095682990244, 0.8650633666889845, 0.9739065285171717};
+  static const double w[5] = {0.2955242247147529, 0.2692667193099963, 0.2190863625159820, 0.1494513491505806, 0.0666713443086881};
   auto gl = [&](double a, double b) {
     const double c = 0.5 * (a + b), h = 0.5 * (b - a);
     cd s = 0.0;
@@ -249,8 +247,8 @@ TEST(Green2d, PanelIntegralsMatchQuadrature) {
     EXPECT_LT(std::abs(ex.g - ref.g), 1e-10 * (1.0 + std::abs(ref.g))) << c.what << ": " << ex.g << " vs " << ref.g;
     EXPECT_LT(std::abs(ex.dg_dn - ref.dg_dn), 1e-10 * (1.0 + std::abs(ref.dg_dn)))
         << c.what << ": " << ex.dg_dn << " vs " << ref.dg_dn;
-    worst = std::max({worst, std::abs(ex.g - ref.g) / (1.0 + std::abs(ref.g)),
-                      std::abs(ex.dg_dn - ref.dg_dn) / (1.0 + std::abs(ref.dg_dn))});
+    worst = std::max(
+        {worst, std::abs(ex.g - ref.g) / (1.0 + std::abs(ref.g)), std::abs(ex.dg_dn - ref.dg_dn) / (1.0 + std::abs(ref.dg_dn))});
   }
   std::printf("[ worst ] closed-form panel integrals vs adaptive Gauss-Legendre: %.2e\n", worst);
 }

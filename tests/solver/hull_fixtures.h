@@ -29,8 +29,7 @@ inline SectionGeometry mirror_half(const std::vector<Eigen::Vector2d>& half) {
 /// @param[in] x_m station @param[in] length_m L @param[in] beam_m B @param[in] draft_m d
 /// @param[in] c coefficient of (1 + c xi^2) @param[in] panels total panels (even)
 /// @return empty geometry at the ends (zero beam)
-inline SectionGeometry wigley_section(double x_m, double length_m, double beam_m, double draft_m, double c,
-                                      int panels) {
+inline SectionGeometry wigley_section(double x_m, double length_m, double beam_m, double draft_m, double c, int panels) {
   const double xi = 2.0 * x_m / length_m;
   const double fx = (1.0 - xi * xi) * (1.0 + c * xi * xi);
   if (fx <= 1e-12) return {};
@@ -73,7 +72,7 @@ inline SectionGeometry semicircle_section(double radius_m, int panels) {
   const int n = panels / 2;
   std::vector<Eigen::Vector2d> half;
   for (int i = 0; i <= n; ++i) {
-    const double th = M_PI * (1.0 + 0.5 * double(i) / n);   // pi .. 3pi/2
+    const double th = M_PI * (1.0 + 0.5 * double(i) / n);  // pi .. 3pi/2
     half.emplace_back(i == n ? 0.0 : radius_m * std::cos(th), i == 0 ? 0.0 : radius_m * std::sin(th));
   }
   return mirror_half(half);
@@ -105,9 +104,8 @@ inline SectionGeometry mirrored(const SectionGeometry& g) {
 
 /// Fake radiation solution for bookkeeping tests: panels of the geometry, exact normals, the given
 /// 3x3 coefficient matrices and random potentials consistent with them for rho = 1025.
-inline RadiationSolution fake_solution(const SectionGeometry& g, double omega, const Eigen::Matrix3d& a,
-                                       const Eigen::Matrix3d& b, std::mt19937& rng,
-                                       const Eigen::Vector2d& roll_axis = Eigen::Vector2d::Zero()) {
+inline RadiationSolution fake_solution(const SectionGeometry& g, double omega, const Eigen::Matrix3d& a, const Eigen::Matrix3d& b,
+                                       std::mt19937& rng, const Eigen::Vector2d& roll_axis = Eigen::Vector2d::Zero()) {
   RadiationSolution s{};
   s.omega_rad_s = omega;
   s.wave_number_1_m = omega * omega / 9.81;
@@ -125,7 +123,7 @@ inline RadiationSolution fake_solution(const SectionGeometry& g, double omega, c
   const Eigen::Index n = static_cast<Eigen::Index>(s.panels.size());
   s.potential.resize(n, 3);
   s.normal_velocity.resize(n, 3);
-  Eigen::Matrix3d gram = Eigen::Matrix3d::Zero();   // Int n_c n_k dl
+  Eigen::Matrix3d gram = Eigen::Matrix3d::Zero();  // Int n_c n_k dl
   for (Eigen::Index i = 0; i < n; ++i) {
     const Panel& p = s.panels[static_cast<std::size_t>(i)];
     s.normal_velocity(i, 0) = p.normal.x();
@@ -138,8 +136,8 @@ inline RadiationSolution fake_solution(const SectionGeometry& g, double omega, c
   if (n > 0) {
     const double rho = 1025.0;
     const Eigen::Matrix3cd t = (omega * omega) * a.cast<Complex>() - Complex(0, omega) * b.cast<Complex>();
-    const Eigen::Matrix3cd integral_target = -t / (rho * omega * omega);   // (k, j): Int n_k psi_j
-    const Eigen::Matrix3cd alpha = (gram.inverse().cast<Complex>() * integral_target).transpose();   // (j, c)
+    const Eigen::Matrix3cd integral_target = -t / (rho * omega * omega);                            // (k, j): Int n_k psi_j
+    const Eigen::Matrix3cd alpha = (gram.inverse().cast<Complex>() * integral_target).transpose();  // (j, c)
     std::normal_distribution<double> nd;
     Eigen::MatrixXcd noise(n, 3);
     for (Eigen::Index i = 0; i < n; ++i)
@@ -148,7 +146,7 @@ inline RadiationSolution fake_solution(const SectionGeometry& g, double omega, c
     Eigen::VectorXd len(n);
     for (Eigen::Index i = 0; i < n; ++i) len(i) = s.panels[static_cast<std::size_t>(i)].length;
     const Eigen::MatrixXd nv = s.normal_velocity;
-    const Eigen::MatrixXcd proj = (nv.transpose() * len.asDiagonal() * noise);          // 3 x 3
+    const Eigen::MatrixXcd proj = (nv.transpose() * len.asDiagonal() * noise);  // 3 x 3
     noise -= nv.cast<Complex>() * (gram.inverse().cast<Complex>() * proj);
     s.potential = nv.cast<Complex>() * alpha.transpose() + noise;
   }

@@ -23,8 +23,8 @@ MassProperties skew_mass() {
   m.mass_kg = 1234.5;
   m.cog_m = Eigen::Vector3d(-0.71, 0.23, -0.37);
   Eigen::Matrix3d i;
-  i << 410.0, -12.0, 33.0,   //
-      -12.0, 2900.0, -7.5,   //
+  i << 410.0, -12.0, 33.0,  //
+      -12.0, 2900.0, -7.5,  //
       33.0, -7.5, 3050.0;
   m.inertia_about_cog_kg_m2 = i;
   return m;
@@ -50,8 +50,8 @@ HydrostaticData polygon_waterplane(const std::vector<Eigen::Vector2d>& v, Hydros
     a += cr / 2;
     sx += (p.x() + q.x()) * cr / 6;
     sy += (p.y() + q.y()) * cr / 6;
-    ixx += (p.x() * p.x() + p.x() * q.x() + q.x() * q.x()) * cr / 12;   // Int x^2
-    iyy += (p.y() * p.y() + p.y() * q.y() + q.y() * q.y()) * cr / 12;   // Int y^2
+    ixx += (p.x() * p.x() + p.x() * q.x() + q.x() * q.x()) * cr / 12;  // Int x^2
+    iyy += (p.y() * p.y() + p.y() * q.y() + q.y() * q.y()) * cr / 12;  // Int y^2
     ixy += (p.x() * q.y() + 2 * p.x() * p.y() + 2 * q.x() * q.y() + q.x() * p.y()) * cr / 24;
   }
   base.waterplane_area_m2 = a;
@@ -64,9 +64,7 @@ HydrostaticData polygon_waterplane(const std::vector<Eigen::Vector2d>& v, Hydros
 }
 
 /// An asymmetric waterplane, not centred on the origin.
-std::vector<Eigen::Vector2d> skew_waterplane() {
-  return {{-2.0, -0.4}, {1.5, -0.6}, {2.6, 0.1}, {1.2, 0.7}, {-1.8, 0.5}};
-}
+std::vector<Eigen::Vector2d> skew_waterplane() { return {{-2.0, -0.4}, {1.5, -0.6}, {2.6, 0.1}, {1.2, 0.7}, {-1.8, 0.5}}; }
 
 TEST(MassMatrix, EntriesAboutOrigin) {
   // theory-notes 2.8 entries, extended to y_G and the full tensor (derivation in motions.cpp).
@@ -84,7 +82,7 @@ TEST(MassMatrix, EntriesAboutOrigin) {
   EXPECT_NEAR(mm(rl, rl), 410.0 + mass * (yg * yg + zg * zg), 1e-9);
   EXPECT_NEAR(mm(pt, pt), 2900.0 + mass * (xg * xg + zg * zg), 1e-9);
   EXPECT_NEAR(mm(yw, yw), 3050.0 + mass * (xg * xg + yg * yg), 1e-9);
-  EXPECT_NEAR(mm(rl, yw), 33.0 - mass * xg * zg, 1e-9);   // -I_xz - m x_G z_G (tensor convention)
+  EXPECT_NEAR(mm(rl, yw), 33.0 - mass * xg * zg, 1e-9);  // -I_xz - m x_G z_G (tensor convention)
   EXPECT_NEAR(mm(rl, pt), -12.0 - mass * xg * yg, 1e-9);
   EXPECT_LT(rel_diff(mm, Matrix5d(mm.transpose())), 1e-15);
   EXPECT_GT(Eigen::SelfAdjointEigenSolver<Matrix5d>(mm).eigenvalues().minCoeff(), 0.0);
@@ -123,7 +121,7 @@ TEST(Restoring, UprightSymmetricHullGivesGM) {
   EXPECT_NEAR(c(index(Mode::Heave), index(Mode::Pitch)), -1000 * 9.81 * 0.6 * -0.05, 1e-9);
   EXPECT_NEAR(c(index(Mode::Roll), index(Mode::Roll)), 1000 * 9.81 * 0.075 * gm_t, 1e-9);
   EXPECT_NEAR(c(index(Mode::Pitch), index(Mode::Pitch)), 1000 * 9.81 * 0.075 * gm_l_about_o, 1e-9);
-  EXPECT_NEAR(c(index(Mode::Roll), index(Mode::Yaw)), 0.0, 1e-12);   // equilibrium: x_G = x_B, m = rho V
+  EXPECT_NEAR(c(index(Mode::Roll), index(Mode::Yaw)), 0.0, 1e-12);  // equilibrium: x_G = x_B, m = rho V
   EXPECT_NEAR(c(index(Mode::Heave), index(Mode::Roll)), 0.0, 1e-12);
   EXPECT_EQ(c.row(index(Mode::Sway)).norm(), 0.0);
 }
@@ -152,8 +150,8 @@ TEST(Restoring, RotatedHullIsRotatedTensor) {
       const Matrix6d expected = t * hydrostatic_restoring_6dof(polygon_waterplane(skew_waterplane(), base), m) * t.transpose();
       const Matrix6d got = hydrostatic_restoring_6dof(rotated, rotate(m, beta));
       EXPECT_LT(rel_diff(got, expected), 1e-12) << "beta " << beta << " equilibrium " << equilibrium;
-      EXPECT_GT(std::abs(got(3, 4)), 1e-3 * got.norm());   // C45 nonzero
-      EXPECT_GT(std::abs(got(2, 3)), 1e-3 * got.norm());   // C34 nonzero
+      EXPECT_GT(std::abs(got(3, 4)), 1e-3 * got.norm());  // C45 nonzero
+      EXPECT_GT(std::abs(got(2, 3)), 1e-3 * got.norm());  // C34 nonzero
       EXPECT_LT(rel_diff(hydrostatic_restoring(rotated, rotate(m, beta)), Matrix5d(expected.bottomRightCorner<5, 5>())), 1e-12);
     }
   }
@@ -169,7 +167,7 @@ TEST(EquationsOfMotion, StaticLimitAndPhaseAtResonance) {
   Vector5cd f;
   f << 1.0, Complex(0.3, 0.2), 0.5, -0.1, 0.2;
   WaveCondition w;
-  w.omega_e_rad_s = 1e-9;   // residual of C xi = F is O(w B xi) = O(1e-9)
+  w.omega_e_rad_s = 1e-9;  // residual of C xi = F is O(w B xi) = O(1e-9)
   w.wave_number_1_m = 1.0;
   const MotionResponse st = solve_motions(m, a, b, c, f, w);
   EXPECT_LT((c.cast<Complex>() * st.xi - f).norm(), 1e-8 * f.norm());
@@ -196,7 +194,7 @@ TEST(EquationsOfMotion, RollNaturalPeriodClosedForm) {
   h.int_x2_dA_m4 = 8.0;
   h.volume_m3 = vol;
   h.centre_of_buoyancy_m = Eigen::Vector3d(0, 0, -0.3);
-  h.int_y2_dA_m4 = vol * (gm + 0.3);   // BM = gm + 0.3 so that GM = KB + BM - KG = gm
+  h.int_y2_dA_m4 = vol * (gm + 0.3);  // BM = gm + 0.3 so that GM = KB + BM - KG = gm
   const Matrix5d mm = rigid_body_mass_matrix(mp), cc = hydrostatic_restoring(h, mp);
   ASSERT_NEAR(cc(2, 2), rho * g * vol * gm, 1e-9);
   Matrix5d aa = Matrix5d::Zero();

@@ -28,7 +28,8 @@ TEST(Seakeeping, EncounterFrequencyIsTheSameInHullAndTravelAxes) {
       for (double w : {0.3, 0.6, 1.1}) {
         const double k = w * w / g;
         const double travel = w - k * U * std::cos(chi * kDeg);
-        const double hull = encounter_frequency_hull(w, k, U * std::cos(beta * kDeg), U * std::sin(beta * kDeg), (chi + beta) * kDeg);
+        const double hull =
+            encounter_frequency_hull(w, k, U * std::cos(beta * kDeg), U * std::sin(beta * kDeg), (chi + beta) * kDeg);
         EXPECT_NEAR(hull, travel, 1e-12) << beta << " " << chi;
       }
 }

@@ -78,8 +78,8 @@ Eigen::Matrix3d damping_from_far_field(const RadiationSolution& r, const BemOpti
   Eigen::Matrix3d b;
   for (int j = 0; j < 3; ++j) {
     for (int k = 0; k < 3; ++k) {
-      const cd v = (K * r.kochin_plus(j)) * std::conj(K * r.kochin_plus(k)) +
-                   (K * r.kochin_minus(j)) * std::conj(K * r.kochin_minus(k));
+      const cd v =
+          (K * r.kochin_plus(j)) * std::conj(K * r.kochin_plus(k)) + (K * r.kochin_minus(j)) * std::conj(K * r.kochin_minus(k));
       b(j, k) = o.rho_kg_m3 * o.g_m_s2 * o.g_m_s2 / (2.0 * w * w * w) * v.real();
     }
   }
@@ -112,8 +112,8 @@ const SemicircleRow kSemicircle[] = {
     {1.5, 2.25, 0.7529, 0.1398, 0.8610, 0.1913, 0.1849, 0.4996, 1.6273, 0.2046},
     {1.6, 2.56, 0.7810, 0.1101, 0.8417, 0.1644, 0.1866, 0.4514, 1.7041, 0.1655},
 };
-constexpr double kMaxB22Star = 0.7595;   // largest b22* of the table (omega* = 0.9)
-constexpr double kMaxAbar2 = 1.7041;     // largest Abar2 of the table range (omega* = 1.6)
+constexpr double kMaxB22Star = 0.7595;  // largest b22* of the table (omega* = 0.9)
+constexpr double kMaxAbar2 = 1.7041;    // largest Abar2 of the table range (omega* = 1.6)
 
 /// Tolerance for the small sway damping and sway wave amplitude: 1 % relative, but where the table value is
 /// below a tenth of the column maximum, 1 % of the column maximum absolutely. Reason: b22* ~ 2 pi omega*^5 and
@@ -154,12 +154,14 @@ TEST_P(SemicircleTable, RadiationAndExcitationWithinOnePercent) {
     EXPECT_NEAR(abar2, t.abar2, small_value_tol(t.abar2, kMaxAbar2)) << w << " = " << t.omega_star << " Abar2";
     EXPECT_NEAR(x3, t.x3, 0.01 * t.x3) << w << " = " << t.omega_star << " |X3|";
     EXPECT_NEAR(x2, t.x2, 0.01 * t.x2) << w << " = " << t.omega_star << " |X2|";
-    const double e[8] = {rel(a33, t.a33), rel(b33, t.b33), rel(a22, t.a22), t.b22 >= 0.1 * kMaxB22Star ? rel(b22, t.b22) : 0,
-                         rel(abar3, t.abar3), t.abar2 >= 0.1 * kMaxAbar2 ? rel(abar2, t.abar2) : 0, rel(x3, t.x3), rel(x2, t.x2)};
+    const double e[8] = {rel(a33, t.a33),     rel(b33, t.b33),
+                         rel(a22, t.a22),     t.b22 >= 0.1 * kMaxB22Star ? rel(b22, t.b22) : 0,
+                         rel(abar3, t.abar3), t.abar2 >= 0.1 * kMaxAbar2 ? rel(abar2, t.abar2) : 0,
+                         rel(x3, t.x3),       rel(x2, t.x2)};
     for (int k = 0; k < 8; ++k) worst[k] = std::max(worst[k], e[k]);
   }
-  std::printf("[ worst ] %d panels: a33* %.2e b33* %.2e a22* %.2e b22* %.2e Abar3 %.2e Abar2 %.2e |X3| %.2e |X2| %.2e\n",
-              n, worst[0], worst[1], worst[2], worst[3], worst[4], worst[5], worst[6], worst[7]);
+  std::printf("[ worst ] %d panels: a33* %.2e b33* %.2e a22* %.2e b22* %.2e Abar3 %.2e Abar2 %.2e |X3| %.2e |X2| %.2e\n", n,
+              worst[0], worst[1], worst[2], worst[3], worst[4], worst[5], worst[6], worst[7]);
 }
 
 INSTANTIATE_TEST_SUITE_P(Panels, SemicircleTable, ::testing::Values(40, 80));
@@ -434,15 +436,15 @@ TEST(Rectangle, IrregularFrequencyRemoval) {
   const auto spoilt = rect_heave(g, K1b, off);
   const double smooth_b = std::abs(hi.second - lo.second);  // whole variation over the bracket 1.65 .. 1.78
   const double smooth_a = std::abs(mid.first - a_avg) + 1e-4 * a_avg;
-  EXPECT_GT(std::abs(spoilt.second - mid.second), 10.0 * smooth_b)
-      << "b33 off " << spoilt.second << " on " << mid.second;
+  EXPECT_GT(std::abs(spoilt.second - mid.second), 10.0 * smooth_b) << "b33 off " << spoilt.second << " on " << mid.second;
   EXPECT_GT(std::abs(spoilt.first - mid.first), 10.0 * smooth_a) << "a33 off " << spoilt.first << " on " << mid.first;
   // Away from K_1 the switch changes little (the lid equations are satisfied by the exact solution).
   const auto off_lo = rect_heave(g, 1.65, off);
   EXPECT_NEAR(off_lo.first, lo.first, 0.005 * lo.first);
-  std::printf("[ info  ] rectangle K b = 1.7127: a33 %.5f (removal on) %.5f (off); b33 %.5f (on) %.5f (off); "
-              "neighbour mean a33 %.5f b33 %.5f\n",
-              mid.first, spoilt.first, mid.second, spoilt.second, a_avg, b_avg);
+  std::printf(
+      "[ info  ] rectangle K b = 1.7127: a33 %.5f (removal on) %.5f (off); b33 %.5f (on) %.5f (off); "
+      "neighbour mean a33 %.5f b33 %.5f\n",
+      mid.first, spoilt.first, mid.second, spoilt.second, a_avg, b_avg);
 }
 
 TEST(Rectangle, NormalEquationsMatchQr) {
@@ -456,8 +458,7 @@ TEST(Rectangle, NormalEquationsMatchQr) {
   const SectionHydrodynamics a = solve_section(g, omega, ne), b = solve_section(g, omega, qr);
   EXPECT_LT((a.radiation.added_mass - b.radiation.added_mass).cwiseAbs().maxCoeff(),
             1e-9 * a.radiation.added_mass.cwiseAbs().maxCoeff());
-  EXPECT_LT((a.radiation.damping - b.radiation.damping).cwiseAbs().maxCoeff(),
-            1e-9 * a.radiation.damping.cwiseAbs().maxCoeff());
+  EXPECT_LT((a.radiation.damping - b.radiation.damping).cwiseAbs().maxCoeff(), 1e-9 * a.radiation.damping.cwiseAbs().maxCoeff());
   EXPECT_LT((a.excitation_plus.total - b.excitation_plus.total).norm(), 1e-9 * a.excitation_plus.total.norm());
 }
 
@@ -485,10 +486,10 @@ TEST(Rectangle, TableWithinTwoPercent) {
   std::string worst_what;
   for (const RectRow& t : kRect) {
     const RadiationSolution r = solve_radiation(g, t.omega_star / sb, o);
-    const double v[8] = {r.added_mass(1, 1) / (rho * As),          r.damping(1, 1) / (rho * As) * sb,
-                         r.added_mass(0, 0) / (rho * As),          r.damping(0, 0) / (rho * As) * sb,
-                         r.added_mass(2, 2) / (rho * As * b * b),  r.damping(2, 2) / (rho * As * b * b) * sb,
-                         r.added_mass(0, 2) / (rho * As * b),      r.damping(0, 2) / (rho * As * b) * sb};
+    const double v[8] = {r.added_mass(1, 1) / (rho * As),         r.damping(1, 1) / (rho * As) * sb,
+                         r.added_mass(0, 0) / (rho * As),         r.damping(0, 0) / (rho * As) * sb,
+                         r.added_mass(2, 2) / (rho * As * b * b), r.damping(2, 2) / (rho * As * b * b) * sb,
+                         r.added_mass(0, 2) / (rho * As * b),     r.damping(0, 2) / (rho * As * b) * sb};
     const double ref[8] = {t.a33, t.b33, t.a22, t.b22, t.a44, t.b44, t.a24, t.b24};
     const char* names[8] = {"a33", "b33", "a22", "b22", "a44", "b44", "a24", "b24"};
     for (int k = 0; k < 8; ++k) {
@@ -529,9 +530,9 @@ TEST(MultiPiece, CatamaranIdentities) {
   EXPECT_LT((r.added_mass - r.added_mass.transpose()).cwiseAbs().maxCoeff(), 1e-3 * r.added_mass.cwiseAbs().maxCoeff());
   // Symmetric pair: no sway-heave coupling.
   EXPECT_LT(std::abs(r.added_mass(0, 1)), 1e-8 * std::abs(r.added_mass(1, 1)));
-  EXPECT_LT(rel(std::abs(h.excitation_plus.total(1)),
-                o.rho_kg_m3 * o.g_m_s2 * o.g_m_s2 / (omega * omega) * r.wave_amplitude_minus(1)),
-            1e-3);
+  EXPECT_LT(
+      rel(std::abs(h.excitation_plus.total(1)), o.rho_kg_m3 * o.g_m_s2 * o.g_m_s2 / (omega * omega) * r.wave_amplitude_minus(1)),
+      1e-3);
 }
 
 // ---------------------------------------------------------------------------------------------------------

@@ -54,9 +54,11 @@ TEST(SectionPanels, DriftedSr108StationsMeetTheSectionIdentities) {
         const double K = w * w / g;
         for (int j = 0; j < 3; ++j)
           for (int k = 0; k < 3; ++k) {
-            const std::complex<double> e = K * K * (r.kochin_plus(j) * std::conj(r.kochin_plus(k)) + r.kochin_minus(j) * std::conj(r.kochin_minus(k)));
+            const std::complex<double> e =
+                K * K * (r.kochin_plus(j) * std::conj(r.kochin_plus(k)) + r.kochin_minus(j) * std::conj(r.kochin_minus(k)));
             const double b_energy = rho * g * g / (2 * w * w * w) * e.real();
-            EXPECT_NEAR(r.damping(j, k), b_energy, 5e-3 * bmax) << "energy, beta " << beta << " station " << st << " w " << w << " " << j << k;
+            EXPECT_NEAR(r.damping(j, k), b_energy, 5e-3 * bmax)
+                << "energy, beta " << beta << " station " << st << " w " << w << " " << j << k;
           }
         // asymmetric: the odd couplings are present
         EXPECT_GT(std::abs(r.added_mass(0, 1)), 1e-4 * amax);
@@ -78,8 +80,10 @@ TEST(SectionPanels, DoublingThePanelsChangesSr108CoefficientsLittle) {
       for (double w : {0.4, 0.8, 1.2}) {
         const RadiationSolution a = solve_radiation(station_geometry(s, 60), w, opt);
         const RadiationSolution b = solve_radiation(station_geometry(s, 120), w, opt);
-        const Eigen::Matrix3cd ta = w * w * a.added_mass.cast<std::complex<double>>() - std::complex<double>(0, w) * a.damping.cast<std::complex<double>>();
-        const Eigen::Matrix3cd tb = w * w * b.added_mass.cast<std::complex<double>>() - std::complex<double>(0, w) * b.damping.cast<std::complex<double>>();
+        const Eigen::Matrix3cd ta = w * w * a.added_mass.cast<std::complex<double>>() -
+                                    std::complex<double>(0, w) * a.damping.cast<std::complex<double>>();
+        const Eigen::Matrix3cd tb = w * w * b.added_mass.cast<std::complex<double>>() -
+                                    std::complex<double>(0, w) * b.damping.cast<std::complex<double>>();
         for (int j = 0; j < 3; ++j)
           for (int k = 0; k < 3; ++k) {
             const double d = std::abs(ta(j, k) - tb(j, k)) / std::sqrt(std::abs(tb(j, j)) * std::abs(tb(k, k)));

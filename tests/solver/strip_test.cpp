@@ -21,7 +21,6 @@ namespace {
 using test::fake_solution;
 using test::random_matrix;
 
-
 constexpr double kDeg = M_PI / 180.0;
 
 /// Relative Frobenius difference. @param[in] a,b matrices
@@ -63,8 +62,8 @@ TEST(StripBookkeeping, TrapezoidWeights) {
     s0 += w[i];
     s1 += w[i] * x[i];
   }
-  EXPECT_NEAR(s0, 3.0, 1e-15);                 // Int_{-1}^{2} dx
-  EXPECT_NEAR(s1, (4.0 - 1.0) / 2.0, 1e-15);   // Int x dx (trapezoid is exact for linear f)
+  EXPECT_NEAR(s0, 3.0, 1e-15);                // Int_{-1}^{2} dx
+  EXPECT_NEAR(s1, (4.0 - 1.0) / 2.0, 1e-15);  // Int x dx (trapezoid is exact for linear f)
 }
 
 TEST(StripBookkeeping, GenericRecipeReproducesStfTable1) {
@@ -94,7 +93,7 @@ TEST(StripBookkeeping, GenericRecipeReproducesStfTable1) {
   auto aA = [&](int b, int cc) { return h.sections.front().added_mass(b, cc); };
   auto bA = [&](int b, int cc) { return h.sections.front().damping(b, cc); };
   const double uw2 = u / (w * w), u2w2 = u * u / (w * w);
-  const int SW = 0, HV = 1, RL = 2;   // 2D base modes
+  const int SW = 0, HV = 1, RL = 2;  // 2D base modes
   const auto& A = c.added_mass;
   const auto& B = c.damping;
   const int s2 = index(Mode::Sway), s3 = index(Mode::Heave), s4 = index(Mode::Roll), s5 = index(Mode::Pitch),
@@ -139,7 +138,7 @@ TEST(StripBookkeeping, TimmanNewmanWithoutTransomRandomSections) {
   // Timman & Newman (1962): A_jk(U) = A_kj(-U), B_jk(U) = B_kj(-U) without transom terms, for
   // every pair, when the sectional matrices are symmetric (2D reciprocity, theory-notes 2.5).
   const double w = 2.3, u = 1.3;
-  const FakeHull h = fake_hull(w, false, 11u);   // unsymmetric input; the option symmetrizes
+  const FakeHull h = fake_hull(w, false, 11u);  // unsymmetric input; the option symmetrizes
   StripOptions opt;
   opt.transom_terms = false;
   const StripCoefficients p = strip_coefficients(h.stations, h.sections, u, opt);
@@ -202,7 +201,7 @@ TEST(StripBookkeeping, RejectsInconsistentInput) {
   k.sections.pop_back();
   EXPECT_THROW(strip_coefficients(k.stations, k.sections, 0.0), std::invalid_argument);
   FakeHull e = fake_hull(1.0, true, 1u);
-  const WaveCondition wave = make_wave_condition(0.8, 1.0, M_PI, 9.81);   // omega_e != 1.0
+  const WaveCondition wave = make_wave_condition(0.8, 1.0, M_PI, 9.81);  // omega_e != 1.0
   EXPECT_THROW(strip_excitation(e.stations, e.sections, wave), std::invalid_argument);
 }
 
@@ -234,13 +233,14 @@ TEST(StripBookkeeping, DiffractionTransomTerm) {
     const Panel& pn = aft.panels[p];
     const Complex e = std::exp(Complex(k * pn.midpoint.y(), -k * pn.midpoint.x() * std::sin(chi)));
     for (int b = 0; b < 3; ++b)
-      d(b) += aft.potential(static_cast<Eigen::Index>(p), b) * (Complex(0, pn.normal.y()) + pn.normal.x() * std::sin(chi)) * e * pn.length;
+      d(b) += aft.potential(static_cast<Eigen::Index>(p), b) * (Complex(0, pn.normal.y()) + pn.normal.x() * std::sin(chi)) * e *
+              pn.length;
   }
   d *= -omega * std::exp(Complex(0, -k * xa * std::cos(chi)));
   Vector5cd expected;
   expected << rho * u * d(0), rho * u * d(1), rho * u * d(2), rho * u * (-xa) * d(1), rho * u * xa * d(0);
   EXPECT_LT((with.diffraction - without.diffraction - expected).norm(), 1e-12 * expected.norm());
-  EXPECT_LT((with.froude_krylov - without.froude_krylov).norm(), 1e-15 * with.froude_krylov.norm());   // no FK transom term
+  EXPECT_LT((with.froude_krylov - without.froude_krylov).norm(), 1e-15 * with.froude_krylov.norm());  // no FK transom term
 }
 
 TEST(StripBookkeeping, EncounterFrequency) {
@@ -259,7 +259,8 @@ TEST(StripBookkeeping, FroudeKrylovLongWaveLimitIsHydrostatic) {
   WaveCondition w = make_wave_condition(1e-4, 0.0, 130 * kDeg, g);
   const WaveExcitation f = strip_excitation(h.stations, h.sections, w);
   const HydrostaticData hd = hydrostatics_from_stations(h.stations, rho, g);
-  EXPECT_NEAR(f.froude_krylov(index(Mode::Heave)).real(), rho * g * hd.waterplane_area_m2, 1e-6 * rho * g * hd.waterplane_area_m2);
+  EXPECT_NEAR(f.froude_krylov(index(Mode::Heave)).real(), rho * g * hd.waterplane_area_m2,
+              1e-6 * rho * g * hd.waterplane_area_m2);
   EXPECT_NEAR(f.froude_krylov(index(Mode::Pitch)).real(), -rho * g * hd.int_x_dA_m3, 1e-6 * rho * g * hd.waterplane_area_m2);
   EXPECT_NEAR(f.froude_krylov(index(Mode::Roll)).real(), rho * g * hd.int_y_dA_m3, 1e-6 * rho * g * hd.waterplane_area_m2);
   EXPECT_NEAR(std::abs(f.froude_krylov(index(Mode::Sway))), 0.0, 1e-6 * rho * g * hd.waterplane_area_m2);
@@ -300,8 +301,7 @@ HullCase floating_case(std::vector<StripStation> st, double rho, double z_g, dou
   c.hydro = hydrostatics_from_stations(c.stations, rho, 9.81);
   c.mass.mass_kg = rho * c.hydro.volume_m3;
   c.mass.cog_m = Eigen::Vector3d(c.hydro.centre_of_buoyancy_m.x(), c.hydro.centre_of_buoyancy_m.y(), z_g);
-  c.mass.inertia_about_cog_kg_m2 =
-      (c.mass.mass_kg * Eigen::Vector3d(kxx * kxx, kyy * kyy, kzz * kzz)).asDiagonal();
+  c.mass.inertia_about_cog_kg_m2 = (c.mass.mass_kg * Eigen::Vector3d(kxx * kxx, kyy * kyy, kzz * kzz)).asDiagonal();
   return c;
 }
 
@@ -327,9 +327,7 @@ Solved solve_case(const HullCase& c, double omega, double speed, double chi, con
 
 /// Prism of constant section between x = -L/2 and +L/2 (two stations): at zero speed and beam
 /// seas the strip quantities are L times the 2D ones.
-std::vector<StripStation> prism(const SectionGeometry& g, double length) {
-  return {{-0.5 * length, g}, {0.5 * length, g}};
-}
+std::vector<StripStation> prism(const SectionGeometry& g, double length) { return {{-0.5 * length, g}, {0.5 * length, g}}; }
 
 TEST(SectionBem, PotentialsReproduceCoefficients) {
   // theory-notes 2.5 in the e^{+i w t} convention: a_kj = -rho Re Int psi_j n_k dl,
@@ -346,14 +344,15 @@ TEST(SectionBem, PotentialsReproduceCoefficients) {
                        s.panels[p].length;
   const Eigen::Matrix3d a = -rho * integ.real(), b = rho * w * integ.imag();
   std::printf("trapezoid K=%.3f: a =\n", w * w / 9.81);
-  for (int i = 0; i < 3; ++i) std::printf("  %10.5f %10.5f %10.5f | %10.5f %10.5f %10.5f\n", s.added_mass(i, 0), s.added_mass(i, 1), s.added_mass(i, 2), a(i, 0), a(i, 1), a(i, 2));
+  for (int i = 0; i < 3; ++i)
+    std::printf("  %10.5f %10.5f %10.5f | %10.5f %10.5f %10.5f\n", s.added_mass(i, 0), s.added_mass(i, 1), s.added_mass(i, 2),
+                a(i, 0), a(i, 1), a(i, 2));
   EXPECT_LT(rel_diff(s.added_mass, a), 1e-6);
   EXPECT_LT(rel_diff(s.damping, b), 1e-6);
   std::printf("section asymmetry |a - a^T|/|a| = %.2e, |b - b^T|/|b| = %.2e\n",
               (s.added_mass - s.added_mass.transpose()).norm() / s.added_mass.norm(),
               (s.damping - s.damping.transpose()).norm() / s.damping.norm());
 }
-
 
 TEST(SectionForces, TrapezoidPrismMatchesReferenceExcitation) {
   // theory-notes 3.2 [C] (independent reference panel method): asymmetric trapezoid
@@ -412,7 +411,7 @@ TEST(SectionForces, StfDiffractionEqualsDirectBeamSeaDiffraction) {
       const Eigen::Vector3cd mine_fk(f.froude_krylov(0), f.froude_krylov(1), f.froude_krylov(2));
       std::printf("w=%.1f dir %+d: |strip - direct| / |direct| total %.2e, FK %.2e\n", w, dir,
                   (mine - d.total).norm() / d.total.norm(), (mine_fk - d.froude_krylov).norm() / d.froude_krylov.norm());
-      EXPECT_LT((mine - d.total).norm(), 2e-3 * d.total.norm());   // BEM identities hold to ~1e-3 (theory-notes 3.1)
+      EXPECT_LT((mine - d.total).norm(), 2e-3 * d.total.norm());  // BEM identities hold to ~1e-3 (theory-notes 3.1)
       EXPECT_LT((mine_fk - d.froude_krylov).norm(), 2e-3 * d.froude_krylov.norm());
     }
   }
@@ -433,7 +432,7 @@ TEST(SectionForces, EnergyAndHaskindIdentityAsymmetricSection) {
       const double direct = sec[0].damping(b, b);
       std::printf("w=%.1f %-5s b = %.6g  Haskind %.6g  rel %.2e\n", w, mode_name(m), direct, haskind,
                   (haskind - direct) / direct);
-      EXPECT_NEAR(haskind, direct, 2e-3 * direct);   // theory-notes 3.1: identities to about 1e-3
+      EXPECT_NEAR(haskind, direct, 2e-3 * direct);  // theory-notes 3.1: identities to about 1e-3
     }
   }
 }
@@ -451,7 +450,7 @@ TEST(SectionForces, SemicirclePrismMatchesReference) {
     const double x3 = std::abs(f.total(index(Mode::Heave))) / (rho * g * 2 * r);
     const double x2 = std::abs(f.total(index(Mode::Sway))) / (rho * g * k * area);
     std::printf("semicircle w*=%.1f |X3|* = %.4f (ref %.4f)  |X2|* = %.4f (ref %.4f)\n", ws, x3, x3ref, x2, x2ref);
-    EXPECT_NEAR(x3, x3ref, 0.01 * x3ref);   // 1-2 % suggested for an 80-panel BEM (theory-notes 3.1)
+    EXPECT_NEAR(x3, x3ref, 0.01 * x3ref);  // 1-2 % suggested for an 80-panel BEM (theory-notes 3.1)
     EXPECT_NEAR(x2, x2ref, 0.01 * x2ref);
     // Roll about the centre O: for the exact semicircle all normals pass through O and the moment
     // vanishes (theory-notes 3.1). On the inscribed polygon the normals pass through O only at the
@@ -464,7 +463,7 @@ TEST(SectionForces, SemicirclePrismMatchesReference) {
     const double m80 = std::abs(f.total(index(Mode::Roll))), m160 = std::abs(f2.total(index(Mode::Roll)));
     const double ref = std::abs(f.total(index(Mode::Heave))) * r;
     std::printf("   roll moment / (|X3| R): 80 panels %.2e, 160 panels %.2e (ratio %.2f)\n", m80 / ref, m160 / ref, m80 / m160);
-    EXPECT_LT(m80, std::pow(M_PI / 80, 2) * ref);   // O(h^2) with h/R = pi/80 the panel angle
+    EXPECT_LT(m80, std::pow(M_PI / 80, 2) * ref);  // O(h^2) with h/R = pi/80 the panel angle
     EXPECT_NEAR(m80 / m160, 4.0, 0.2);
   }
 }
@@ -492,8 +491,8 @@ TEST(StripPhysics, TimmanNewmanBoxAndAsymmetricBarge) {
     const StripCoefficients p = strip_coefficients(st, sec, u, so), m = strip_coefficients(st, sec, -u, so);
     const double ea = rel_diff(p.added_mass, Matrix5d(m.added_mass.transpose()));
     const double eb = rel_diff(p.damping, Matrix5d(m.damping.transpose()));
-    std::printf("%s barge: Timman-Newman residual A %.2e, B %.2e; A23 = %.3e (A33 = %.3e)\n",
-                shape == 0 ? "box" : "asymmetric", ea, eb, p.added_mass(0, 1), p.added_mass(1, 1));
+    std::printf("%s barge: Timman-Newman residual A %.2e, B %.2e; A23 = %.3e (A33 = %.3e)\n", shape == 0 ? "box" : "asymmetric",
+                ea, eb, p.added_mass(0, 1), p.added_mass(1, 1));
     EXPECT_LT(ea, 1e-12);
     EXPECT_LT(eb, 1e-12);
     // without symmetrizing, the pairs built on one 2D matrix entry (35/53, 26/62, 55, 66) still
@@ -508,7 +507,7 @@ TEST(StripPhysics, TimmanNewmanBoxAndAsymmetricBarge) {
                 rel_diff(pr.added_mass, Matrix5d(mr.added_mass.transpose())),
                 rel_diff(pr.damping, Matrix5d(mr.damping.transpose())));
     if (shape == 1) {
-      EXPECT_GT(std::abs(p.added_mass(0, 1)), 1e-3 * p.added_mass(1, 1));   // A23 exists for asymmetric sections
+      EXPECT_GT(std::abs(p.added_mass(0, 1)), 1e-3 * p.added_mass(1, 1));  // A23 exists for asymmetric sections
     }
   }
 }
@@ -559,8 +558,8 @@ TEST(StripPhysics, LongWavesHeadSeas) {
   // STF terms -w^2 (U^2/w^2) A33^0 and i w (U^2/w^2) B33^0 stay O(1) as w -> 0 (A33^0 even grows
   // like log(1/w)), so the limit is only approached to O(U^2 A33^0 / C55), about 1-2 % at Fn = 0.3.
   const HullCase c = wigley_long_wave_case();
-  const double p_inf = c.hydro.int_x2_dA_m4 /
-                       (c.hydro.int_x2_dA_m4 + c.hydro.volume_m3 * (c.hydro.centre_of_buoyancy_m.z() - c.mass.cog_m.z()));
+  const double p_inf =
+      c.hydro.int_x2_dA_m4 / (c.hydro.int_x2_dA_m4 + c.hydro.volume_m3 * (c.hydro.centre_of_buoyancy_m.z() - c.mass.cog_m.z()));
   for (double fn : {0.0, 0.2, 0.3}) {
     const double u = fn * std::sqrt(9.81 * 3.0);
     for (double lr : {10.0, 20.0, 100.0}) {
@@ -568,8 +567,8 @@ TEST(StripPhysics, LongWavesHeadSeas) {
       const Solved s = solve_case(c, omega, u, 180 * kDeg);
       const Vector5cd rao = s.resp.rao();
       const double h = std::abs(rao(index(Mode::Heave))), p = std::abs(rao(index(Mode::Pitch)));
-      std::printf("long waves head seas Fn=%.1f lambda/L=%5.1f: heave %.4f pitch/kA %.4f (U=0 strip limit %.4f)\n", fn, lr,
-                  h, p, p_inf);
+      std::printf("long waves head seas Fn=%.1f lambda/L=%5.1f: heave %.4f pitch/kA %.4f (U=0 strip limit %.4f)\n", fn, lr, h, p,
+                  p_inf);
       if (lr == 20.0) {
         EXPECT_NEAR(h, 1.0, 0.02);
         EXPECT_NEAR(p, 1.0, 0.03);
@@ -602,8 +601,10 @@ TEST(StripPhysics, LongWavesZeroSpeedHeadings) {
                  rl = std::abs(rao(index(Mode::Roll))), pt = std::abs(rao(index(Mode::Pitch))),
                  yw = std::abs(rao(index(Mode::Yaw)));
     const double s = std::abs(std::sin(chi)), co = std::abs(std::cos(chi));
-    std::printf("long waves U=0 chi=%5.1f: sway %.4f (|sin| %.4f) heave %.4f roll/kA %.4f pitch/kA %.4f (|cos| %.4f) yaw/kA %.4f (%.4f)\n",
-                chi_deg, sw, s, hv, rl, pt, co, yw, s * co);
+    std::printf(
+        "long waves U=0 chi=%5.1f: sway %.4f (|sin| %.4f) heave %.4f roll/kA %.4f pitch/kA %.4f (|cos| %.4f) yaw/kA %.4f "
+        "(%.4f)\n",
+        chi_deg, sw, s, hv, rl, pt, co, yw, s * co);
     EXPECT_NEAR(hv, 1.0, 0.02);
     EXPECT_NEAR(sw, s, 0.02);
     EXPECT_NEAR(pt, co, 0.03);
@@ -616,7 +617,8 @@ TEST(StripPhysics, LongWavesZeroSpeedHeadings) {
     const Vector5d dev200 = motion_deviation(solve_case(f, std::sqrt(9.81 * 2 * M_PI / 600.0), 0.0, chi).resp.rao(), s, co);
     for (Mode m : {Mode::Sway, Mode::Heave, Mode::Pitch, Mode::Yaw}) {
       const int j = index(m);
-      std::printf("  z_G = z_B chi=%5.1f %-5s deviation lambda/L=20: %+.2e  200: %+.2e\n", chi_deg, mode_name(m), dev20(j), dev200(j));
+      std::printf("  z_G = z_B chi=%5.1f %-5s deviation lambda/L=20: %+.2e  200: %+.2e\n", chi_deg, mode_name(m), dev20(j),
+                  dev200(j));
       EXPECT_LT(std::abs(dev200(j)), 0.15 * std::abs(dev20(j)) + 2e-5) << mode_name(m);
     }
   }
@@ -659,7 +661,7 @@ TEST(StripPhysics, MirroredAsymmetricHullMirrorsTheResponse) {
   for (double x : test::symmetric_stations(2.0, 11)) {
     const double sc = 0.5 + 0.5 * std::cos(0.5 * M_PI * x);
     SectionGeometry g = test::trapezoid_section(0.15 * sc, 8);
-    if (x == 1.0) g = {};   // pointed bow, transom stern
+    if (x == 1.0) g = {};  // pointed bow, transom stern
     st.push_back({x, g});
     mst.push_back({x, test::mirrored(g)});
   }
@@ -675,8 +677,8 @@ TEST(StripPhysics, MirroredAsymmetricHullMirrorsTheResponse) {
       const double sign = (m == Mode::Heave || m == Mode::Pitch) ? 1.0 : -1.0;
       EXPECT_LT(std::abs(ra(index(m)) - sign * rb(index(m))), 1e-9 * scale) << mode_name(m);
     }
-    std::printf("mirror chi=%.0f: |sway| %.4f |roll/kA| %.4f |yaw/kA| %.4f\n", chi / kDeg, std::abs(ra(0)),
-                std::abs(ra(2)), std::abs(ra(4)));
+    std::printf("mirror chi=%.0f: |sway| %.4f |roll/kA| %.4f |yaw/kA| %.4f\n", chi / kDeg, std::abs(ra(0)), std::abs(ra(2)),
+                std::abs(ra(4)));
     EXPECT_GT(std::abs(ra(index(Mode::Roll))), 1e-3);
   }
 }
@@ -708,8 +710,8 @@ TEST(StripPhysics, LongWavesBeamSeasRoll) {
     const double omega = std::sqrt(9.81 * 2 * M_PI / (lr * 3.0));
     const Solved s = solve_case(c, omega, 0.0, 90 * kDeg);
     const double roll = std::abs(s.resp.rao()(index(Mode::Roll)));
-    std::printf("long waves beam seas lambda/L=%.0f: roll/kA %.4f sway %.4f heave %.4f\n", lr, roll,
-                std::abs(s.resp.rao()(0)), std::abs(s.resp.rao()(1)));
+    std::printf("long waves beam seas lambda/L=%.0f: roll/kA %.4f sway %.4f heave %.4f\n", lr, roll, std::abs(s.resp.rao()(0)),
+                std::abs(s.resp.rao()(1)));
     EXPECT_NEAR(roll, 1.0, 0.03);
   }
 }
@@ -732,9 +734,17 @@ TEST(StripPhysics, RollNaturalPeriodOfWigley) {
   double m1 = hi - gr * (hi - lo), m2 = lo + gr * (hi - lo), f1 = roll_rao(m1), f2 = roll_rao(m2);
   for (int it = 0; it < 30; ++it) {
     if (f1 > f2) {
-      hi = m2; m2 = m1; f2 = f1; m1 = hi - gr * (hi - lo); f1 = roll_rao(m1);
+      hi = m2;
+      m2 = m1;
+      f2 = f1;
+      m1 = hi - gr * (hi - lo);
+      f1 = roll_rao(m1);
     } else {
-      lo = m1; m1 = m2; f1 = f2; m2 = lo + gr * (hi - lo); f2 = roll_rao(m2);
+      lo = m1;
+      m1 = m2;
+      f1 = f2;
+      m2 = lo + gr * (hi - lo);
+      f2 = roll_rao(m2);
     }
   }
   const double w_peak = 0.5 * (lo + hi);
@@ -743,7 +753,7 @@ TEST(StripPhysics, RollNaturalPeriodOfWigley) {
   const Matrix5d& a = s.coef.added_mass;
   const int sw = index(Mode::Sway), rl = index(Mode::Roll);
   const double zg = c.mass.cog_m.z();
-  const double a44_g = a(rl, rl) + 2 * zg * a(sw, rl) + zg * zg * a(sw, sw);   // n4(G) = n4(O) + z_G n_y
+  const double a44_g = a(rl, rl) + 2 * zg * a(sw, rl) + zg * zg * a(sw, sw);  // n4(G) = n4(O) + z_G n_y
   const double kxx2 = c.mass.inertia_about_cog_kg_m2(0, 0) / c.mass.mass_kg;
   const double gm = cc(rl, rl) / (c.rho * 9.81 * c.hydro.volume_m3);
   const double t_closed = 2 * M_PI * std::sqrt((c.mass.mass_kg * kxx2 + a44_g) / (c.rho * 9.81 * c.hydro.volume_m3 * gm));
@@ -751,8 +761,8 @@ TEST(StripPhysics, RollNaturalPeriodOfWigley) {
   const double i_free = mm(rl, rl) + a(rl, rl) - std::pow(mm(sw, rl) + a(sw, rl), 2) / (mm(sw, sw) + a(sw, sw));
   const double t_free = 2 * M_PI * std::sqrt(i_free / cc(rl, rl));
   const double t_peak = 2 * M_PI / w_peak;
-  std::printf("Wigley roll: GM %.4f m; T peak %.4f s, closed form (A44 about G) %.4f s, sway held %.4f s, sway free %.4f s\n",
-              gm, t_peak, t_closed, t_held, t_free);
+  std::printf("Wigley roll: GM %.4f m; T peak %.4f s, closed form (A44 about G) %.4f s, sway held %.4f s, sway free %.4f s\n", gm,
+              t_peak, t_closed, t_held, t_free);
   EXPECT_GT(t_peak, t_free);
   EXPECT_LT(t_peak, t_held);
   EXPECT_GT(t_closed, t_free);
@@ -767,15 +777,23 @@ TEST(StripPhysics, WigleyIIIAgainstJournee1992) {
   // zero speed, where the 3D end effects the strips ignore are largest; a 3D panel code reproduces
   // the table within 15 % heave and 25 % pitch, theory-notes 3.3).
   const double rho = 1000, length = 3.0;
-  HullCase c = floating_case(test::wigley_hull(length, 0.3, 0.1875, 0.2, 41, 30), rho, 0.170 - 0.1875, 0.35 * 0.3,
-                             0.25 * length, 0.25 * length);
-  const double gm = hydrostatic_restoring(c.hydro, c.mass)(index(Mode::Roll), index(Mode::Roll)) /
-                    (rho * 9.81 * c.hydro.volume_m3);
+  HullCase c = floating_case(test::wigley_hull(length, 0.3, 0.1875, 0.2, 41, 30), rho, 0.170 - 0.1875, 0.35 * 0.3, 0.25 * length,
+                             0.25 * length);
+  const double gm =
+      hydrostatic_restoring(c.hydro, c.mass)(index(Mode::Roll), index(Mode::Roll)) / (rho * 9.81 * c.hydro.volume_m3);
   std::printf("Wigley III: V = %.5f m^3 (Journee 0.0780), Aw = %.4f m^2 (0.6240), z_B = %.4f m, GM_T = %.4f m\n",
               c.hydro.volume_m3, c.hydro.waterplane_area_m2, c.hydro.centre_of_buoyancy_m.z(), gm);
-  const std::array<std::tuple<double, double, double>, 11> journee{{{0.417, 0.05, 0.12}, {0.500, 0.07, 0.51},
-      {0.550, 0.11, 0.14}, {0.640, 0.22, 0.21}, {0.750, 0.04, 0.33}, {0.857, 0.19, 0.49}, {1.000, 0.29, 0.57},
-      {1.250, 0.45, 0.63}, {1.500, 0.57, 0.57}, {1.750, 0.67, 0.54}, {2.000, 0.74, 0.50}}};
+  const std::array<std::tuple<double, double, double>, 11> journee{{{0.417, 0.05, 0.12},
+                                                                    {0.500, 0.07, 0.51},
+                                                                    {0.550, 0.11, 0.14},
+                                                                    {0.640, 0.22, 0.21},
+                                                                    {0.750, 0.04, 0.33},
+                                                                    {0.857, 0.19, 0.49},
+                                                                    {1.000, 0.29, 0.57},
+                                                                    {1.250, 0.45, 0.63},
+                                                                    {1.500, 0.57, 0.57},
+                                                                    {1.750, 0.67, 0.54},
+                                                                    {2.000, 0.74, 0.50}}};
   std::printf(" lambda/L | z'' calc  Journee | theta'' calc  Journee\n");
   for (const auto& [lr, z_ref, th_ref] : journee) {
     const double omega = std::sqrt(9.81 * 2 * M_PI / (lr * length));
