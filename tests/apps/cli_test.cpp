@@ -107,6 +107,18 @@ std::string write_case(const std::string& name, const std::string& from, const s
   return path;
 }
 
+/// Replace the first `from` in a file by `to`.
+void edit_file(const std::string& path, const std::string& from, const std::string& to) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string t = ss.str();
+  const auto p = t.find(from);
+  ASSERT_NE(p, std::string::npos) << from;
+  t.replace(p, from.size(), to);
+  std::ofstream(path) << t;
+}
+
 TEST(Cli, SolveWritesTheDocumentedOutputs) {
   const std::string out = ::testing::TempDir() + "/driftstrip_solve_ok";
   std::filesystem::remove_all(out);
@@ -153,24 +165,10 @@ TEST(Cli, SolveFromAnOffsetTableMatchesTheMeshSolve) {
                 .status,
             0);
   const std::string from_mesh = write_case("m5.toml", "froude = [0.2]", "froude = [0.2]\ndrift_deg = [5]");
-  {
-    std::ifstream in(from_mesh);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    std::string t = ss.str();
-    t.replace(t.find("stations = 8"), 12, "stations = 24");
-    std::ofstream(from_mesh) << t;
-  }
+  edit_file(from_mesh, "stations = 8", "stations = 24");
   const std::string mesh_line = "mesh = \"" + std::string(DRIFTSTRIP_SOURCE_DIR) + "/meshes/wigley3.stl\"";
   const std::string from_off = write_case("o5.toml", mesh_line, "offsets = \"" + off + "\"");
-  {  // the same drift angle as the table
-    std::ifstream in(from_off);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    std::string t = ss.str();
-    t.replace(t.find("froude = [0.2]"), 14, "froude = [0.2]\ndrift_deg = [5]");
-    std::ofstream(from_off) << t;
-  }
+  edit_file(from_off, "froude = [0.2]", "froude = [0.2]\ndrift_deg = [5]");
   ASSERT_EQ(run("solve " + from_mesh + " -o " + dir + "/sm").status, 0);
   const RunResult r = run("solve " + from_off + " -o " + dir + "/so");
   ASSERT_EQ(r.status, 0) << r.out;
@@ -188,14 +186,7 @@ TEST(Cli, SolveFromAnOffsetTableMatchesTheMeshSolve) {
   for (std::size_t i = 0; i < a.size(); ++i) EXPECT_NEAR(b[i], a[i], 0.01 * std::max(a[i], 0.1)) << i;
   // a case asking for another drift angle than the table's is refused
   const std::string other = write_case("o10.toml", mesh_line, "offsets = \"" + off + "\"");
-  {
-    std::ifstream in(other);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    std::string t = ss.str();
-    t.replace(t.find("froude = [0.2]"), 14, "froude = [0.2]\ndrift_deg = [10]");
-    std::ofstream(other) << t;
-  }
+  edit_file(other, "froude = [0.2]", "froude = [0.2]\ndrift_deg = [10]");
   const RunResult bad = run("solve " + other + " -o " + dir + "/sx");
   EXPECT_EQ(bad.status, 2) << bad.out;
   EXPECT_NE(bad.out.find("cut at 5 deg"), std::string::npos) << bad.out;
