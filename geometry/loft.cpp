@@ -76,6 +76,72 @@ std::vector<Eigen::Vector2d> resample(const std::vector<Eigen::Vector2d>& p, int
   }
   out.front() = p.front();
   out.back() = p.back();
+  // Keep the corners (a flat bottom's bilge edge, a chine): the resampled point nearest in arc
+  // length to each corner sharper than 30 degrees moves onto it, so the section keeps its area.
+  std::vector<bool> taken(n, false);
+  taken.front() = taken.back() = true;
+  for (std::size_t i = 1; i + 1 < p.size(); ++i) {
+    const Eigen::Vector2d a = (p[i] - p[i - 1]).normalized(), b = (p[i + 1] - p[i]).normalized();
+    if (a.dot(b) > std::cos(M_PI / 6)) continue;
+    const int j = static_cast<int>(std::lround(s[i] / s.back() * (n - 1)));
+    if (j <= 0 || j >= n - 1 || taken[j]) continue;
+    out[j] = p[i];
+    taken[j] = true;
+  }
+  return out;
+}
+
+/// Ear-clipping triangulation (Meisters 1975) of a simple polygon in the (y, z) plane given by
+/// vertex indices; returns counter-clockwise triangles, none of zero area. Collinear and
+/// coincident vertices are handled: a vertex that is not a strict ear is left for later.
+std::vector<std::array<int, 3>> ear_clip(const std::vector<Eigen::Vector3d>& V, std::vector<int> poly) {
+  auto yz = [&](int i) { return Eigen::Vector2d(V[i].y(), V[i].z()); };
+  // drop repeated points (the keel may sit on the centreline end point)
+  std::vector<int> p;
+  for (int i : poly)
+    if (p.empty() || (yz(i) - yz(p.back())).norm() > 0) p.push_back(i);
+  while (p.size() > 1 && (yz(p.front()) - yz(p.back())).norm() == 0) p.pop_back();
+  std::vector<std::array<int, 3>> out;
+  if (p.size() < 3) return out;
+  auto cross = [&](int a, int b, int c) {
+    const Eigen::Vector2d u = yz(b) - yz(a), w = yz(c) - yz(a);
+    return u.x() * w.y() - u.y() * w.x();
+  };
+  double area2 = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) area2 += cross(p[0], p[i], p[(i + 1) % p.size()]);
+  if (area2 == 0) return out;  // a collapsed end (pointed bow or stern): no cap
+  if (area2 < 0) std::reverse(p.begin(), p.end());
+  double scale = 0;
+  for (int i : p) scale = std::max(scale, yz(i).cwiseAbs().maxCoeff());
+  const double eps = 1e-14 * scale * scale;
+  auto inside = [&](int a, int b, int c, int q) {
+    const Eigen::Vector2d x = yz(q);
+    if (x == yz(a) || x == yz(b) || x == yz(c)) return false;
+    auto side = [&](int i, int j) {
+      const Eigen::Vector2d u = yz(j) - yz(i), w = x - yz(i);
+      return u.x() * w.y() - u.y() * w.x();
+    };
+    return side(a, b) >= 0 && side(b, c) >= 0 && side(c, a) >= 0;
+  };
+  while (p.size() > 3) {
+    bool clipped = false;
+    for (std::size_t i = 0; i < p.size() && !clipped; ++i) {
+      const int a = p[(i + p.size() - 1) % p.size()], b = p[i], c = p[(i + 1) % p.size()];
+      if (cross(a, b, c) <= eps) continue;  // reflex or collinear: not an ear now
+      bool empty = true;
+      for (int q : p)
+        if (q != a && q != b && q != c && inside(a, b, c, q)) {
+          empty = false;
+          break;
+        }
+      if (!empty) continue;
+      out.push_back({a, b, c});
+      p.erase(p.begin() + static_cast<long>(i));
+      clipped = true;
+    }
+    if (!clipped) break;  // only collinear vertices remain: nothing with area left to cover
+  }
+  if (p.size() == 3 && cross(p[0], p[1], p[2]) > eps) out.push_back({p[0], p[1], p[2]});
   return out;
 }
 
@@ -204,14 +270,10 @@ TriangleMesh loft_half_sections(const std::vector<HalfSection>& sections) {
     twin.push_back(static_cast<int>(mesh.vertices.size()) - 2);
     return static_cast<int>(mesh.vertices.size()) - 2;  // the starboard copy
   };
-  std::vector<int> skin(S * P), deck_centre(S), cap_centre[2];
+  std::vector<int> skin(S * P), deck_centre(S);
   for (int s = 0; s < S; ++s) {
     for (int j = 0; j < P; ++j) skin[s * P + j] = add(sections[s].x_m, sections[s].points[j].x(), sections[s].points[j].y());
     deck_centre[s] = add(sections[s].x_m, 0.0, sections[s].points[0].y());
-  }
-  for (int e = 0; e < 2; ++e) {
-    const int s = e == 0 ? 0 : S - 1;
-    for (int j = 0; j < P; ++j) cap_centre[e].push_back(add(sections[s].x_m, 0.0, sections[s].points[j].y()));
   }
   auto v = [&](int s, int j) { return skin[s * P + j]; };
   std::vector<std::array<int, 3>> half;
@@ -225,16 +287,17 @@ TriangleMesh loft_half_sections(const std::vector<HalfSection>& sections) {
     half.push_back({v(s, 0), deck_centre[s + 1], deck_centre[s]});
   }
   for (int e = 0; e < 2; ++e) {  // end caps: -x at the aft end, +x at the forward end
+    // The starboard half of the end section, deck edge -> keel -> deck centre, triangulated by
+    // ear clipping: a flat bottom or a knuckle gives collinear points, which ear clipping never
+    // turns into zero-area triangles (strips between levels would).
     const int s = e == 0 ? 0 : S - 1;
-    const auto& c = cap_centre[e];
-    for (int j = 0; j + 1 < P; ++j) {
-      std::array<int, 3> a{v(s, j), c[j], c[j + 1]}, b{v(s, j), c[j + 1], v(s, j + 1)};
-      if (e == 1) {
-        std::swap(a[1], a[2]);
-        std::swap(b[1], b[2]);
-      }
-      half.push_back(a);
-      half.push_back(b);
+    std::vector<int> poly;
+    for (int j = 0; j < P; ++j) poly.push_back(v(s, j));
+    poly.push_back(deck_centre[s]);
+    for (const auto& t : ear_clip(mesh.vertices, poly)) {
+      std::array<int, 3> f = t;  // counter-clockwise in (y, z): normal +x
+      if (e == 0) std::swap(f[1], f[2]);
+      half.push_back(f);
     }
   }
   // A face with all three corners on the centreplane (the knife edge of a pointed end meeting

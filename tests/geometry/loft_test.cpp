@@ -94,3 +94,21 @@ TEST(Loft, WigleyMeshesAreUsableHulls) {
 }
 }  // namespace
 }  // namespace driftstrip
+
+namespace driftstrip {
+namespace {
+TEST(Loft, CsvOffsetsOfABoxGiveItsVolume) {
+  // Half sections of a 10 x 4 x 3 m box (x_m,y_m,z_m, deck to keel); lofted and floated at 2 m.
+  std::string csv = "# a box\nx_m,y_m,z_m\n";
+  for (double x : {-5.0, 0.0, 5.0}) csv += std::to_string(x) + ",2,3\n" + std::to_string(x) + ",2,0\n" + std::to_string(x) + ",0,0\n";
+  const SectionOffsets off = parse_offsets_csv(csv, "box.csv");
+  ASSERT_EQ(off.sections.size(), 3u);
+  TriangleMesh m = loft(off, LoftOptions{12, 1.0});
+  EXPECT_TRUE(check_mesh(m).errors.empty());
+  EXPECT_NEAR(compute_hydrostatics(m, 2.0).volume_m3, 10 * 4 * 2, 1e-9);
+  EXPECT_THROW(parse_offsets_csv("x_m,y_m,z_m\n0,1,1\n0,1,2\n1,1,1\n1,0,0\n", "up.csv"), InputError);  // z increasing
+  EXPECT_THROW(parse_offsets_csv("x,y,z\n", "hdr.csv"), InputError);
+  EXPECT_THROW(parse_offsets_csv("x_m,y_m,z_m\n0,nan,1\n", "nan.csv"), InputError);
+}
+}  // namespace
+}  // namespace driftstrip
