@@ -6,6 +6,7 @@
 // with InputError; anything else (another exception, a crash, a sanitizer report, a broken
 // round trip) is a defect.
 #include <cstdint>
+#include <algorithm>
 #include <cstdlib>
 #include <string>
 
@@ -50,7 +51,9 @@ inline void mgf(const std::uint8_t* data, std::size_t size) {
     const SectionOffsets o = parse_mgf(std::string(reinterpret_cast<const char*>(data), size), "fuzz.mgf");
     if (o.sections.size() < 2) defect("accepted .mgf with fewer than two sections");
     if (o.sections.size() <= 64) {
-      LoftOptions opt{6, 1e9};
+      // about 200 lofted stations whatever the length, so that one input stays cheap
+      const double length = o.sections.back().x_m - o.sections.front().x_m;
+      LoftOptions opt{6, std::max(1e-3, length / 200)};
       (void)loft(o, opt);
     }
   } catch (const InputError&) {
