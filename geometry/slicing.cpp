@@ -24,13 +24,16 @@ using AabbTree = CGAL::AABB_tree<AabbTraits>;
 using Slicer = CGAL::Polygon_mesh_slicer<SurfaceMesh, Kernel>;
 
 /// Split one cut polyline (closed if its ends coincide) into the parts below z = 0.
-void wetted_parts(const Polyline& line, std::vector<SectionPiece>& out) {
+/// @param[in] tol points closer than this to the previous one are dropped: a cut through or near a
+///            mesh vertex where many edges meet gives runs of points 1e-16..1e-10 apart, which the
+///            file format (12 digits) and the section solver could not tell apart.
+void wetted_parts(const Polyline& line, double tol, std::vector<SectionPiece>& out) {
   std::vector<Eigen::Vector2d> p;
   for (const auto& q : line) {
     Eigen::Vector2d v(q.y(), q.z());
-    if (p.empty() || (v - p.back()).norm() > 0) p.push_back(v);
+    if (p.empty() || (v - p.back()).norm() > tol) p.push_back(v);
   }
-  const bool closed = p.size() > 2 && p.front() == p.back();
+  const bool closed = p.size() > 2 && (p.front() - p.back()).norm() <= tol;
   if (closed) p.pop_back();
   const std::size_t n = p.size();
   if (n < 2) return;
@@ -63,16 +66,16 @@ void wetted_parts(const Polyline& line, std::vector<SectionPiece>& out) {
       Eigen::Vector2d c = a + t * (b - a);
       c.y() = 0.0;
       arc.assign(1, c);
-      if ((b - c).norm() > 0) arc.push_back(b);
+      if ((b - c).norm() > tol) arc.push_back(b);
       in = true;
     } else if (in && !wet(j)) {  // leaving the water
       const double t = a.y() / (a.y() - b.y());
       Eigen::Vector2d c = a + t * (b - a);
       c.y() = 0.0;
-      if ((c - arc.back()).norm() > 0)
+      if ((c - arc.back()).norm() > tol)
         arc.push_back(c);
       else
-        arc.back().y() = 0.0;
+        arc.back() = c;  // the last wet point is (within tol) the waterline point itself
       SectionPiece s;
       s.points = arc;
       if (s.points.front().x() > s.points.back().x()) std::reverse(s.points.begin(), s.points.end());
@@ -88,29 +91,30 @@ void wetted_parts(const Polyline& line, std::vector<SectionPiece>& out) {
 }  // namespace
 
 struct HullSlicer::Impl {
+  double tol = 0;
   SurfaceMesh mesh;
   AabbTree tree;
   std::unique_ptr<Slicer> slicer;
 };
 
-HullSlicer::HullSlicer(const TriangleMesh& m) : impl_(new Impl) {
-  if (!cgal::to_surface_mesh(m, impl_->mesh)) {
-    delete impl_;
+HullSlicer::HullSlicer(const TriangleMesh& m) : impl_(std::make_unique<Impl>()) {
+  if (!cgal::to_surface_mesh(m, impl_->mesh))
     throw InputError("the hull mesh is not a manifold surface; run 'driftstrip check' on it");
-  }
+  const auto bb = bounding_box(m);
+  impl_->tol = 1e-7 * std::max(1.0, (bb[1] - bb[0]).norm());
   // One AABB tree of the edges, reused by every cut (CGAL mesh_slicer_example.cpp).
   impl_->tree.insert(edges(impl_->mesh).first, edges(impl_->mesh).second, impl_->mesh);
   impl_->tree.build();
   impl_->slicer = std::make_unique<Slicer>(impl_->mesh, impl_->tree);
 }
 
-HullSlicer::~HullSlicer() { delete impl_; }
+HullSlicer::~HullSlicer() = default;
 
 std::vector<SectionPiece> HullSlicer::cut(double x0) const {
   std::vector<Polyline> lines;
   (*impl_->slicer)(Kernel::Plane_3(1, 0, 0, -x0), std::back_inserter(lines));
   std::vector<SectionPiece> pieces;
-  for (const auto& l : lines) wetted_parts(l, pieces);
+  for (const auto& l : lines) wetted_parts(l, impl_->tol, pieces);
   // Order the pieces from starboard to port; drop slivers with no area (a cut touching a keel
   // point or a waterline tangent).
   std::vector<SectionPiece> kept;
@@ -180,6 +184,9 @@ OffsetTable slice_hull(const TriangleMesh& mesh, const SlicingOptions& opt) {
     s.x_m = 0.5 * (a + b);
     s.dx_m = b - a;
     s.pieces = slicer.cut(s.x_m);
+    for (std::size_t k = 0; k < s.pieces.size(); ++k)
+      validate_piece(s.pieces[k], (opt.source.empty() ? std::string("mesh") : opt.source) + ": cut at x = " + std::to_string(s.x_m) +
+                                      " m, piece " + std::to_string(k + 1));
     if (s.pieces.empty()) {
       t.notes.push_back("station at x = " + std::to_string(s.x_m) + " m has no wetted part and was dropped");
       continue;

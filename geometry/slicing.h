@@ -7,6 +7,8 @@
 #include "geometry/offset_table.h"
 #include "geometry/triangle_mesh.h"
 
+#include <memory>
+
 namespace driftstrip {
 
 /// Where the stations go along the wetted length.
@@ -46,7 +48,7 @@ class HullSlicer {
 
  private:
   struct Impl;
-  Impl* impl_;
+  std::unique_ptr<Impl> impl_;
 };
 
 }  // namespace driftstrip

@@ -7,7 +7,18 @@
 namespace driftstrip {
 
 SectionContour panel_contour(const SectionPiece& piece, int panels, double corner_deg, const PanelSpacing& spacing) {
-  const auto& p = piece.points;
+  // Points closer than 1e-7 of the contour length carry no shape but give arbitrary turning
+  // angles (false corners) and near-zero panels: drop them, keeping both waterline ends.
+  double raw_len = 0;
+  for (std::size_t i = 1; i < piece.points.size(); ++i) raw_len += (piece.points[i] - piece.points[i - 1]).norm();
+  const double tiny = 1e-7 * raw_len;
+  std::vector<Eigen::Vector2d> p;
+  for (const auto& q : piece.points)
+    if (p.empty() || (q - p.back()).norm() > tiny) p.push_back(q);
+  if ((p.back() - piece.points.back()).norm() > 0) {
+    if (p.size() > 1) p.back() = piece.points.back();
+    else p.push_back(piece.points.back());
+  }
   const std::size_t n = p.size();
   std::vector<double> len(n - 1);
   for (std::size_t i = 0; i + 1 < n; ++i) len[i] = (p[i + 1] - p[i]).norm();
@@ -63,9 +74,14 @@ SectionContour panel_contour(const SectionPiece& piece, int panels, double corne
     }
     out.points.push_back(p[corners[k + 1]]);
   }
-  out.points.front().y() = 0.0;
-  out.points.back().y() = 0.0;
-  return out;
+  // never two points closer than `tiny` (rounding of the mapped parameter near a corner)
+  SectionContour clean;
+  for (const auto& q : out.points)
+    if (clean.points.empty() || (q - clean.points.back()).norm() > tiny) clean.points.push_back(q);
+  clean.points.back() = p.back();
+  clean.points.front().y() = 0.0;
+  clean.points.back().y() = 0.0;
+  return clean;
 }
 
 SectionGeometry station_geometry(const Station& station, int panels, int* skipped_submerged) {

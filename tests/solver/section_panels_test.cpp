@@ -97,3 +97,25 @@ TEST(SectionPanels, DoublingThePanelsChangesSr108CoefficientsLittle) {
 
 }  // namespace
 }  // namespace driftstrip
+
+namespace driftstrip {
+namespace {
+TEST(SectionPanels, CutsNearMeshVerticesGiveValidTablesAndSections) {
+  // Regression (found in review): cuts through or near a mesh vertex where many edges meet gave
+  // runs of points 1e-16 apart; the table could then not be read back and the section solver
+  // refused the panels. 3 meshes x 6 drift angles x 57 station counts were clean after the fix;
+  // these are the combinations that failed before.
+  const TriangleMesh m = load_mesh(std::string(DRIFTSTRIP_SOURCE_DIR) + "/meshes/wigley1.stl").mesh;
+  for (double beta : {0.0, 5.0, 15.0})
+    for (int n : {9, 12, 36, 45, 54}) {
+      SlicingOptions o;
+      o.drift_deg = beta;
+      o.waterline_z_m = 0.25;
+      o.stations = n;
+      const OffsetTable t = slice_hull(m, o);
+      EXPECT_NO_THROW(parse_offset_table(offset_table_to_text(t), "t.off")) << beta << " " << n;
+      for (const auto& s : t.stations) EXPECT_NO_THROW(validate_section(station_geometry(s, 60))) << beta << " " << n << " x " << s.x_m;
+    }
+}
+}  // namespace
+}  // namespace driftstrip
