@@ -51,6 +51,7 @@ double natural_period(SeakeepingSolver& s, int j, const Matrix5d& M, const Matri
   double w = std::sqrt(C(j, j) / M(j, j));
   for (int it = 0; it < 40; ++it) {
     const double a = travel_to_hull_matrix(s.coefficients(w, 0.0).added_mass, beta)(j, j);
+    if (!(M(j, j) + a > 0)) return NAN;
     const double wn = std::sqrt(C(j, j) / (M(j, j) + a));
     if (std::abs(wn - w) < 1e-6 * w) {
       w = wn;
@@ -68,10 +69,18 @@ int run_solve(const SolveArgs& a) {
   const int threads = a.threads > 0 ? a.threads : std::max(1u, std::thread::hardware_concurrency());
   if (a.threads < 0 || a.threads > 256) throw InputError("--threads must be from 1 to 256 (0: the number of cores)");
   // Output goes to a temporary folder renamed into place at the end: a failed run leaves nothing.
-  const fs::path out(a.output);
+  // Normalise the folder ("res/" and "res" are the same; "." or a parent of the working folder
+  // would be deleted on replacement, so they are refused).
+  fs::path out = fs::absolute(a.output).lexically_normal();
+  if (!out.has_filename()) out = out.parent_path();
+  const fs::path cwd = fs::current_path();
+  for (fs::path p = cwd; !p.empty(); p = p.parent_path()) {
+    if (p == out) throw InputError(a.output + ": the output folder would contain the working folder: choose a new folder for -o");
+    if (p == p.parent_path()) break;
+  }
   if (fs::exists(out) && !(fs::is_directory(out) && (fs::exists(out / "summary.json") || fs::is_empty(out))))
     throw InputError(a.output + ": exists and is not a driftstrip output folder (no summary.json): choose another -o");
-  const fs::path tmp = out.string() + ".partial";
+  const fs::path tmp = out.parent_path() / (out.filename().string() + ".partial");
   fs::remove_all(tmp);
   fs::create_directories(tmp);
   struct Cleanup {
@@ -131,6 +140,16 @@ int run_solve(const SolveArgs& a) {
   if (!(gm > 0))
     throw InputError(c.case_path + ": [mass] kg_m = " + g17(c.kg_m) + " m is at or above the transverse metacentre (KM = " +
                      g17(gm + c.kg_m) + " m): the ship is unstable (GM = " + g17(gm) + " m)");
+  if (c.mass_kg) {
+    // with a mass other than rho V the roll restoring is rho g (int y^2 dA + V z_B) - m g z_G
+    const double c44 = c.rho_kg_m3 * c.g_m_s2 * (hd.int_y2_dA_m4 + volume * cob.z()) - *c.mass_kg * c.g_m_s2 * z_g;
+    if (!(c44 > 0))
+      throw InputError(c.case_path + ": [mass] mass_kg = " + g17(*c.mass_kg) + " kg with kg_m = " + g17(c.kg_m) +
+                       " m leaves no roll restoring (C44 = " + g17(c44) + " N m): the ship is unstable");
+    if (std::abs(*c.mass_kg / (c.rho_kg_m3 * volume) - 1) > 0.01)
+      fmt::print(stderr, "warning: mass_kg differs from rho V = {:.6g} kg by more than 1 %: the ship does not float at the given draft\n",
+                 c.rho_kg_m3 * volume);
+  }
 
   MassProperties mh;
   mh.mass_kg = c.mass_kg.value_or(c.rho_kg_m3 * volume);
@@ -338,8 +357,12 @@ int run_solve(const SolveArgs& a) {
             }
   }
   write_file_atomic((tmp / "summary.json").string(), summary.dump(2) + "\n");
-  if (fs::exists(out)) fs::remove_all(out);
+  // Replace an earlier result only once the new one is complete: move it aside, move the new one in.
+  const fs::path old_result = out.parent_path() / (out.filename().string() + ".old");
+  fs::remove_all(old_result);
+  if (fs::exists(out)) fs::rename(out, old_result);
   fs::rename(tmp, out);
+  fs::remove_all(old_result);
   cleanup.keep = true;
   fmt::print(stderr, "solved {} waves ({} skipped) for {} drift angles; results in {}\n", done - skipped, skipped,
              drift_deg.size(), a.output);

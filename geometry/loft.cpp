@@ -205,7 +205,7 @@ SectionOffsets parse_offsets_csv(const std::string& text, const std::string& nam
       if (!std::getline(ls, cell, ',')) throw InputError(name + ":" + std::to_string(n) + ": expected 3 columns x_m,y_m,z_m");
       char* end = nullptr;
       v[c] = std::strtod(cell.c_str(), &end);
-      if (end == cell.c_str() || !std::isfinite(v[c]))
+      if (end == cell.c_str() || *end != '\0' || !std::isfinite(v[c]))
         throw InputError(name + ":" + std::to_string(n) + ": column " + std::to_string(c + 1) + " is not a finite number");
     }
     if (out.sections.empty() || out.sections.back().x_m != v[0]) out.sections.push_back({v[0], {}});

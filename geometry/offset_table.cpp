@@ -352,8 +352,8 @@ std::string offset_table_to_pdstrip(const OffsetTable& t, std::vector<std::strin
   // Layout read by pdstrip.f90 (Soeding & Bertram; e.g. eriove/pdstrip, lines 97, 107-108):
   //   read(9,*) nse, sym, tg ; per section read(9,*) x, nof, ngap ; read(9,*) y(1:nof), z(1:nof)
   // sym = F: the full section from the starboard waterline under the keel to the port waterline.
-  std::ostringstream o;
-  o << t.stations.size() << " F " << num(t.draft_m) << "\n";
+  std::ostringstream o;  // the header is written last: stations without a waterline-piercing piece are left out
+  std::size_t written = 0;
   for (std::size_t s = 0; s < t.stations.size(); ++s) {
     const auto& st = t.stations[s];
     const SectionPiece* best = nullptr;
@@ -362,7 +362,11 @@ std::string offset_table_to_pdstrip(const OffsetTable& t, std::vector<std::strin
     if (st.pieces.size() > 1 && warnings)
       warnings->push_back("station " + std::to_string(s + 1) +
                           ": PDStrip takes one piece per section; only the largest waterline-piercing piece is written");
-    if (!best) continue;
+    if (!best) {
+      if (warnings) warnings->push_back("station " + std::to_string(s + 1) + ": no waterline-piercing piece; left out of the PDStrip file");
+      continue;
+    }
+    ++written;
     if (best->points.size() > 100 && warnings)
       warnings->push_back("station " + std::to_string(s + 1) + ": " + std::to_string(best->points.size()) +
                           " points, more than PDStrip's 100 for an asymmetric section");
@@ -372,7 +376,7 @@ std::string offset_table_to_pdstrip(const OffsetTable& t, std::vector<std::strin
     for (const auto& q : best->points) o << num(q.y()) << " ";
     o << "\n";
   }
-  return o.str();
+  return std::to_string(written) + " F " + num(t.draft_m) + "\n" + o.str();
 }
 
 std::string offset_table_to_half_breadth_table(const OffsetTable& t, int waterlines) {

@@ -7,6 +7,7 @@
 #include <exception>
 #include <mutex>
 #include <sstream>
+#include <system_error>
 #include <thread>
 #include <stdexcept>
 
@@ -144,7 +145,11 @@ void SeakeepingSolver::solve_into_cache(const std::vector<double>& omegas, int t
     }
   };
   std::vector<std::thread> pool;
-  for (int i = 1; i < std::max(1, threads); ++i) pool.emplace_back(work);
+  try {
+    for (int i = 1; i < std::max(1, threads); ++i) pool.emplace_back(work);
+  } catch (const std::system_error&) {
+    // fewer threads than asked for (resource limits): the started ones and this one share the work
+  }
   work();
   for (auto& th : pool) th.join();
   if (failure) std::rethrow_exception(failure);
@@ -225,7 +230,7 @@ ConditionResult SeakeepingSolver::solve(double speed, double heading_deg, double
     return r;
   }
   if (wave.omega_e_rad_s < 0) {
-    r.note = "negative encounter frequency (following seas faster than the ship): skipped";
+    r.note = "negative encounter frequency (the ship overtakes the waves, U cos(chi) > c): skipped";
     return r;
   }
   const auto& sections = sections_at(wave.omega_e_rad_s);

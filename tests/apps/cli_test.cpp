@@ -192,6 +192,21 @@ TEST(Cli, SolveFromAnOffsetTableMatchesTheMeshSolve) {
   EXPECT_NE(bad.out.find("cut at 5 deg"), std::string::npos) << bad.out;
 }
 
+TEST(Cli, OutputFolderWithATrailingSlashIsReplacedSafely) {
+  // Review finding: "-o res/" put res/.partial inside res and deleted it on replacement.
+  const std::string out = ::testing::TempDir() + "/driftstrip_slash";
+  std::filesystem::remove_all(out);
+  const std::string c = write_case("slash.toml", "", "");
+  ASSERT_EQ(run("solve " + c + " -o " + out + "/").status, 0);
+  const RunResult again = run("solve " + c + " -o " + out + "/");  // replaces the earlier result
+  EXPECT_EQ(again.status, 0) << again.out;
+  EXPECT_TRUE(std::filesystem::exists(out + "/summary.json"));
+  EXPECT_FALSE(std::filesystem::exists(out + ".partial"));
+  EXPECT_FALSE(std::filesystem::exists(out + ".old"));
+  const RunResult dot = run("solve " + c + " -o .");
+  EXPECT_EQ(dot.status, 2) << dot.out;
+}
+
 TEST(Cli, BadCaseFilesNameTheKeyAndLeaveNoOutput) {
   struct Bad {
     std::string from, to, expect;
