@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "apps/case_file.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -270,6 +271,16 @@ SolveCase parse_case(const std::string& text, const std::string& path, bool chec
       for (double v : c.omega_rad_s)
         if (!(v > 0)) s.fail("omega_rad_s", "wave frequencies must be positive");
     }
+    // a repeated value would merge two sets of results in the CSV files and the plots
+    auto unique = [&](const std::vector<double>& v, const char* key) {
+      std::vector<double> w = v;
+      std::sort(w.begin(), w.end());
+      if (std::adjacent_find(w.begin(), w.end()) != w.end()) s.fail(key, "a value is repeated");
+    };
+    unique(c.froude, "froude");
+    unique(c.speed_kn, "speed_kn");
+    unique(c.drift_deg, "drift_deg");
+    unique(c.heading_deg, "heading_deg");
     s.no_unknown_keys();
   }
   {

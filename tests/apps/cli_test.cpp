@@ -221,6 +221,7 @@ TEST(Cli, BadCaseFilesNameTheKeyAndLeaveNoOutput) {
       {"[environment]", "[enviroment]", "unknown table or key 'enviroment'"},
       {"lpp_m = 3.0", "lpp_m = = 3.0", "not valid TOML"},
       {"heading_deg = [180, 135]", "heading_deg = [180, 135]\ndrift_deg = [95]", "between -90 and 90"},
+      {"heading_deg = [180, 135]", "heading_deg = [180, 180]", "a value is repeated"},
   };
   const std::string out = ::testing::TempDir() + "/driftstrip_solve_bad";
   for (const auto& c : cases) {
