@@ -23,7 +23,7 @@ struct SectionArgs {
   std::vector<double> rectangle;
   std::string offsets;
   int station = 0;
-  int panels = 40;
+  int panels = 60;
   std::vector<double> omega;
   std::string roll_axis = "0,0";
   double rho = 1025, g = 9.81;
