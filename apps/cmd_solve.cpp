@@ -260,7 +260,11 @@ int run_solve(const SolveArgs& a) {
         for (double chi : c.heading_deg)
           for (double w : omegas) we.push_back(make_wave_condition(w, speed, chi * M_PI / 180.0, c.g_m_s2).omega_e_rad_s);
       check_interrupt();
-      solver.precompute(we, threads);
+      try {
+        solver.precompute(we, threads, [] { return interrupted(); });
+      } catch (const Cancelled&) {
+        throw Interrupted();
+      }
       check_interrupt();
     }
     std::set<std::pair<double, double>> coef_done;

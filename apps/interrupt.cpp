@@ -17,6 +17,8 @@ void install_interrupt_handlers() {
   sigaction(SIGTERM, &sa, nullptr);
 }
 
+bool interrupted() { return g_signal != 0; }
+
 void check_interrupt() {
   if (g_signal) throw Interrupted();
 }

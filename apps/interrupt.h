@@ -17,5 +17,7 @@ struct Interrupted : std::runtime_error {
 void install_interrupt_handlers();
 /// @throws Interrupted if a signal arrived
 void check_interrupt();
+/// @return true once a signal arrived (for polling from worker threads)
+bool interrupted();
 
 }  // namespace driftstrip::app

@@ -96,7 +96,7 @@ const std::vector<RadiationSolution>& SeakeepingSolver::sections_at(double omega
   return cache_.emplace(omega_e, std::move(sol)).first->second;
 }
 
-void SeakeepingSolver::precompute(const std::vector<double>& omegas, int threads) {
+void SeakeepingSolver::precompute(const std::vector<double>& omegas, int threads, const std::function<bool()>& cancel) {
   std::vector<double> todo;
   for (double w : omegas)
     if (w >= kMinEncounterFrequency && !cache_.count(w)) todo.push_back(w);
@@ -108,13 +108,13 @@ void SeakeepingSolver::precompute(const std::vector<double>& omegas, int threads
     const double lo = todo.front(), hi = todo.back();
     grid_.clear();
     for (int i = 0; i < p_.frequency_grid; ++i) grid_.push_back(lo + (hi - lo) * i / (p_.frequency_grid - 1));
-    solve_into_cache(grid_, threads);
+    solve_into_cache(grid_, threads, cancel);
     return;
   }
-  solve_into_cache(todo, threads);
+  solve_into_cache(todo, threads, cancel);
 }
 
-void SeakeepingSolver::solve_into_cache(const std::vector<double>& omegas, int threads) {
+void SeakeepingSolver::solve_into_cache(const std::vector<double>& omegas, int threads, const std::function<bool()>& cancel) {
   std::vector<double> todo;
   for (double w : omegas)
     if (!cache_.count(w)) todo.push_back(w);
@@ -132,6 +132,7 @@ void SeakeepingSolver::solve_into_cache(const std::vector<double>& omegas, int t
       try {
         SectionSolver section(stations_[k].geometry, p_.bem);
         for (std::size_t f = 0; f < todo.size(); ++f) {
+          if (cancel && cancel()) throw Cancelled();
           out[f][k] = section.radiation(todo[f]);
           const RadiationSolution& r = out[f][k];
           if (!r.added_mass.allFinite() || !r.damping.allFinite() || !r.potential.allFinite())

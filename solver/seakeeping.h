@@ -4,7 +4,9 @@
 /// The staged pipeline for one drift angle: offset table (travel frame) -> panel sections ->
 /// section solutions per encounter frequency (cached) -> STF strip coefficients and exciting
 /// forces -> 5-DOF motions in the travel frame and, rotated, in the hull frame (docs/theory.md).
+#include <functional>
 #include <map>
+#include <stdexcept>
 #include <memory>
 #include <string>
 #include <vector>
@@ -30,6 +32,11 @@ struct SeakeepingProblem {
   /// Section solutions on a grid of this many encounter frequencies, interpolated between them,
   /// when a precompute asks for more distinct frequencies than that (0: always solve directly).
   int frequency_grid = 40;
+};
+
+/// Thrown by SeakeepingSolver::precompute when its cancel callback asks to stop.
+struct Cancelled : std::runtime_error {
+  Cancelled() : std::runtime_error("cancelled") {}
 };
 
 /// Results for one wave.
@@ -90,7 +97,9 @@ class SeakeepingSolver {
   /// slot, so the results are bit-identical for any number of threads.
   /// @param[in] omega_e_rad_s encounter frequencies (> 0)
   /// @param[in] threads worker threads (>= 1)
-  void precompute(const std::vector<double>& omega_e_rad_s, int threads);
+  /// @param[in] cancel polled between section solves; when it returns true the sweep stops and
+  ///            throws Cancelled (nothing is cached from it)
+  void precompute(const std::vector<double>& omega_e_rad_s, int threads, const std::function<bool()>& cancel = {});
   /// 3D added mass and damping (travel axes) at an encounter frequency and speed.
   StripCoefficients coefficients(double omega_e_rad_s, double speed_m_s);
   /// Section solves so far (stations x distinct omega_e).
@@ -104,7 +113,7 @@ class SeakeepingSolver {
  private:
   const std::vector<RadiationSolution>& sections_at(double omega_e);
   /// Solve all stations at each frequency (threads as in precompute) into the cache.
-  void solve_into_cache(const std::vector<double>& omegas, int threads);
+  void solve_into_cache(const std::vector<double>& omegas, int threads, const std::function<bool()>& cancel);
   /// Interpolated solutions at omega_e from the frequency grid (4-point Lagrange in omega).
   std::vector<RadiationSolution> interpolate(double omega_e) const;
   std::vector<double> grid_;  ///< sorted grid frequencies (empty: no grid)
