@@ -79,6 +79,7 @@ struct Discretisation {
   std::vector<std::vector<Vector2d>> normals;  ///< per piece, per panel
   std::vector<int> first_panel;                ///< per piece, index of its first panel in `panels`
   std::vector<double> wl_start, wl_beam;       ///< per piece, waterline [y_s, y_s + beam]
+  std::vector<bool> closed;                    ///< per piece, fully submerged closed contour
 };
 
 /// Builds Frank's straight panels (one per pair of consecutive offset points).
@@ -88,8 +89,12 @@ Discretisation discretise(const SectionGeometry& g) {
   Discretisation d;
   for (const SectionContour& piece : g.pieces) {
     std::vector<Vector2d> P = piece.points;
-    P.front().y() = 0.0;  // validated to be within 1e-9 size of z = 0: make it exact
-    P.back().y() = 0.0;
+    if (piece.closed) {
+      P.push_back(P.front());  // the closing panel: the node polyline ends where it starts
+    } else {
+      P.front().y() = 0.0;  // validated to be within 1e-9 size of z = 0: make it exact
+      P.back().y() = 0.0;
+    }
     d.first_panel.push_back(static_cast<int>(d.panels.size()));
     std::vector<Vector2d> normals;
     for (std::size_t i = 0; i + 1 < P.size(); ++i) {
@@ -105,7 +110,8 @@ Discretisation discretise(const SectionGeometry& g) {
     }
     const double ys = std::min(P.front().x(), P.back().x()), ye = std::max(P.front().x(), P.back().x());
     d.wl_start.push_back(ys);
-    d.wl_beam.push_back(ye - ys);
+    d.wl_beam.push_back(piece.closed ? 0.0 : ye - ys);
+    d.closed.push_back(piece.closed);
     d.nodes.push_back(P);
     d.normals.push_back(normals);
   }
@@ -119,7 +125,7 @@ Discretisation discretise(const SectionGeometry& g) {
 /// @param[in] opt  options (removal switch, point count).
 /// @return M.
 int lid_count(const Discretisation& d, std::size_t pc, double K, const BemOptions& opt) {
-  if (!opt.remove_irregular_frequencies) return 0;
+  if (!opt.remove_irregular_frequencies || d.closed[pc]) return 0;
   int M = opt.interior_points;
   if (M < 0) M = std::clamp(static_cast<int>(std::lround(4.0 * K * d.wl_beam[pc] / kPi)), 4, 20);
   return M;
@@ -503,7 +509,9 @@ void validate_section(const SectionGeometry& g) {
   for (std::size_t pc = 0; pc < g.pieces.size(); ++pc) {
     const auto& P = g.pieces[pc].points;
     const std::string where = "piece " + std::to_string(pc);
+    const bool closed = g.pieces[pc].closed;
     for (std::size_t i : {std::size_t(0), P.size() - 1}) {
+      if (closed) break;
       if (std::abs(P[i].y()) > tol) {
         fail(where + ", point " + std::to_string(i) + (i == 0 ? " (first, starboard waterline)" : " (last, port waterline)") +
              " is " + pt(P[i]) + ": it must lie on the waterline z = 0 (tolerance " + std::to_string(tol) + " m)");
@@ -512,6 +520,10 @@ void validate_section(const SectionGeometry& g) {
     for (std::size_t i = 0; i < P.size(); ++i) {
       if (P[i].y() > tol) {
         fail(where + ", point " + std::to_string(i) + " is " + pt(P[i]) + ": above the waterline; z must be <= 0");
+      }
+      if (closed && P[i].y() > -tol) {
+        fail(where + ", point " + std::to_string(i) + " is " + pt(P[i]) +
+             ": a submerged (closed) piece must lie below the waterline; a piece that reaches z = 0 is a waterline piece");
       }
     }
     for (std::size_t i = 0; i + 1 < P.size(); ++i) {
@@ -534,7 +546,7 @@ void validate_section(const SectionGeometry& g) {
         if (i == 0 && j == ns - 1) continue;  // adjacent through the closing lid
         const auto [e, f] = closed_segment(P, j);
         if (segments_intersect(a, b, e, f, tol)) {
-          const bool lid = (j == ns - 1);
+          const bool lid = (j == ns - 1) && !closed;
           fail(where + ": self-intersecting contour: segment " + std::to_string(i) + " " + pt(a) + "-" + pt(b) +
                (lid ? " touches or crosses the waterline z = 0 between the waterline points (split the contour "
                       "into separate pieces)"
@@ -549,6 +561,9 @@ void validate_section(const SectionGeometry& g) {
     for (std::size_t i = 0; i < P.size(); ++i) {
       const auto [a, b] = closed_segment(P, i);
       area2 += a.x() * b.y() - b.x() * a.y();
+    }
+    if (area2 <= 0.0 && closed) {
+      fail(where + ": a submerged piece must run counter-clockwise in (y, z) (y to port to the right, z up)");
     }
     if (area2 <= 0.0) {
       fail(where +

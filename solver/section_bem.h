@@ -29,6 +29,10 @@ namespace driftstrip {
 /// first and last points have z == 0.
 struct SectionContour {
   std::vector<Eigen::Vector2d> points;
+  /// A fully submerged piece (a bulb cut clear of the surface, a sonar dome): a closed contour,
+  /// counter-clockwise in (y, z), first point not repeated, every point below z = 0. It gets no
+  /// interior waterline points (a submerged body has no irregular frequencies).
+  bool closed = false;
 };
 
 /// All wetted pieces of one station (usually one). Solved together in one system.

@@ -84,6 +84,33 @@ SectionContour panel_contour(const SectionPiece& piece, int panels, double corne
   return clean;
 }
 
+/// A closed (submerged) contour resampled to n panels uniformly in arc length, counter-clockwise,
+/// first point kept.
+SectionContour closed_panel_contour(const SectionPiece& piece, int panels) {
+  const auto& p = piece.points;
+  const std::size_t n = p.size();
+  std::vector<double> s(n + 1, 0.0);
+  for (std::size_t i = 0; i < n; ++i) s[i + 1] = s[i] + (p[(i + 1) % n] - p[i]).norm();
+  SectionContour c;
+  c.closed = true;
+  std::size_t seg = 0;
+  for (int q = 0; q < panels; ++q) {
+    const double t = s[n] * q / panels;
+    while (seg + 1 < n && s[seg + 1] < t) ++seg;
+    const double len = s[seg + 1] - s[seg];
+    const double u = len > 0 ? (t - s[seg]) / len : 0.0;
+    c.points.push_back(p[seg] + u * (p[(seg + 1) % n] - p[seg]));
+  }
+  double area2 = 0;
+  for (std::size_t i = 0; i < c.points.size(); ++i) {
+    const auto& a = c.points[i];
+    const auto& b = c.points[(i + 1) % c.points.size()];
+    area2 += a.x() * b.y() - b.x() * a.y();
+  }
+  if (area2 < 0) std::reverse(c.points.begin() + 1, c.points.end());
+  return c;
+}
+
 SectionGeometry station_geometry(const Station& station, int panels, int* skipped_submerged) {
   SectionGeometry g;
   double perimeter = 0;
@@ -95,13 +122,15 @@ SectionGeometry station_geometry(const Station& station, int panels, int* skippe
     len.push_back(l);
     if (!piece.submerged) perimeter += l;
   }
+  // Panels are shared out by perimeter over all pieces, at least 8 each; submerged pieces are
+  // closed contours solved in the same system.
+  double all = 0;
+  for (double l : len) all += l;
+  (void)perimeter;
   for (std::size_t k = 0; k < station.pieces.size(); ++k) {
-    if (station.pieces[k].submerged) {
-      ++skipped;
-      continue;
-    }
-    const int n = std::max(8, static_cast<int>(std::lround(panels * len[k] / perimeter)));
-    g.pieces.push_back(panel_contour(station.pieces[k], n));
+    const int n = std::max(8, static_cast<int>(std::lround(panels * len[k] / all)));
+    if (station.pieces[k].submerged) g.pieces.push_back(closed_panel_contour(station.pieces[k], n));
+    else g.pieces.push_back(panel_contour(station.pieces[k], n));
   }
   if (skipped_submerged) *skipped_submerged = skipped;
   return g;

@@ -27,12 +27,12 @@ struct PanelSpacing {
 /// @return about n + 1 points
 SectionContour panel_contour(const SectionPiece& piece, int panels, double corner_deg = 30.0, const PanelSpacing& spacing = {});
 
-/// All waterline-piercing pieces of a station, the panels shared out by perimeter (at least 8
-/// per piece). Fully submerged pieces are not supported by the solver yet: they are skipped and
-/// counted in `skipped_submerged`.
+/// All pieces of a station, the panels shared out by perimeter (at least 8 per piece):
+/// waterline-piercing pieces through panel_contour, fully submerged ones (a bulb cut clear of the
+/// surface, a dome) as closed counter-clockwise contours uniform in arc length.
 /// @param[in] station offset-table station
 /// @param[in] panels total panels for the station
-/// @param[out] skipped_submerged number of submerged pieces left out (may be null)
+/// @param[out] skipped_submerged pieces left out (always 0 now that submerged pieces are solved; may be null)
 SectionGeometry station_geometry(const Station& station, int panels, int* skipped_submerged = nullptr);
 
 }  // namespace driftstrip

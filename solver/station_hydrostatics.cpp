@@ -14,6 +14,17 @@ SectionProperties section_properties(const SectionGeometry& g) {
   for (const auto& piece : g.pieces) {
     const auto& p = piece.points;
     if (p.size() < 2) continue;
+    if (piece.closed) {  // submerged: volume only, no waterplane
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        const Eigen::Vector2d& a = p[i];
+        const Eigen::Vector2d& b = p[(i + 1) % p.size()];
+        const double cr = a.x() * b.y() - b.x() * a.y();
+        a2 += cr;
+        cy6 += (a.x() + b.x()) * cr;
+        cz6 += (a.y() + b.y()) * cr;
+      }
+      continue;
+    }
     const double yf = p.front().x(), yl = p.back().x();
     const double tol = 1e-9 * std::max(1.0, std::abs(yl - yf));
     if (std::abs(p.front().y()) > tol || std::abs(p.back().y()) > tol)

@@ -267,8 +267,9 @@ constexpr std::array<double, 3> kGaussWeights{5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0};
 Eigen::Vector3cd froude_krylov_contour_integral(const SectionGeometry& g, double k, double sin_chi) {
   Eigen::Vector3cd s = Eigen::Vector3cd::Zero();
   for (const auto& piece : g.pieces) {
-    for (std::size_t i = 0; i + 1 < piece.points.size(); ++i) {
-      const Eigen::Vector2d p0 = piece.points[i], p1 = piece.points[i + 1];
+    const std::size_t segments = piece.points.size() - (piece.closed ? 0 : 1);
+    for (std::size_t i = 0; i < segments; ++i) {
+      const Eigen::Vector2d p0 = piece.points[i], p1 = piece.points[(i + 1) % piece.points.size()];
       const Eigen::Vector2d d = p1 - p0;
       const double len = d.norm();
       if (len == 0.0) continue;

@@ -119,3 +119,86 @@ TEST(SectionPanels, CutsNearMeshVerticesGiveValidTablesAndSections) {
 }
 }  // namespace
 }  // namespace driftstrip
+
+namespace driftstrip {
+namespace {
+
+SectionContour submerged_circle(double R, double depth, int n) {
+  SectionContour c;
+  c.closed = true;
+  for (int i = 0; i < n; ++i) {
+    const double t = 2 * M_PI * i / n;  // counter-clockwise in (y, z)
+    c.points.emplace_back(R * std::cos(t), -depth + R * std::sin(t));
+  }
+  return c;
+}
+
+TEST(SubmergedPieces, CircleHasEqualSwayAndHeaveCoefficients) {
+  // Ogilvie (1963), J. Fluid Mech. 16:451: for a submerged circular cylinder the sway and heave
+  // added mass and damping are equal at every frequency (the radiated waves differ only in phase).
+  BemOptions opt;
+  opt.rho_kg_m3 = 1000;
+  opt.g_m_s2 = 9.81;
+  SectionGeometry g;
+  g.pieces.push_back(submerged_circle(1.0, 2.0, 120));
+  for (double KR : {0.1, 0.3, 0.5, 1.0}) {
+    const double w = std::sqrt(KR * 9.81);
+    const RadiationSolution r = solve_radiation(g, w, opt);
+    const double a0 = 1000 * M_PI;  // rho pi R^2
+    EXPECT_NEAR(r.added_mass(0, 0) / a0, r.added_mass(1, 1) / a0, 2e-3) << "KR " << KR;
+    EXPECT_NEAR(r.damping(0, 0) / (a0 * w), r.damping(1, 1) / (a0 * w), 2e-3) << "KR " << KR;
+    EXPECT_GT(r.damping(1, 1), 0.0);
+    // energy: b_jj = rho g^2 / (2 w^3) (|A_j+|^2 + |A_j-|^2)
+    const double K = w * w / 9.81;
+    for (int j = 0; j < 2; ++j) {
+      const double e = 1000 * 9.81 * 9.81 / (2 * w * w * w) * K * K * (std::norm(r.kochin_plus(j)) + std::norm(r.kochin_minus(j)));
+      EXPECT_NEAR(r.damping(j, j), e, 2e-3 * a0 * w) << "energy, mode " << j << " KR " << KR;
+    }
+  }
+}
+
+TEST(SubmergedPieces, DeepCircleTendsToTheUnboundedAddedMass) {
+  // Far below the surface the free surface matters as (R / 2h)^2: a -> rho pi R^2, b -> 0.
+  BemOptions opt;
+  SectionGeometry g;
+  g.pieces.push_back(submerged_circle(1.0, 20.0, 120));
+  const RadiationSolution r = solve_radiation(g, std::sqrt(0.5 * 9.81), opt);
+  const double a0 = 1025 * M_PI;
+  EXPECT_NEAR(r.added_mass(0, 0) / a0, 1.0, 5e-3);
+  EXPECT_NEAR(r.added_mass(1, 1) / a0, 1.0, 5e-3);
+  EXPECT_LT(r.damping(1, 1), 1e-6 * a0);
+}
+
+TEST(SubmergedPieces, HullWithABulbSolvesInOneSystem) {
+  // A rectangle B = 2, T = 1 with a submerged circle under it (a bulb cut clear of the surface):
+  // the two pieces interact, the matrices stay symmetric and the energy identity holds.
+  SectionPiece box;
+  box.points = {{-1, 0}, {-1, -1}, {1, -1}, {1, 0}};
+  Station st;
+  st.pieces.push_back(box);
+  SectionPiece bulb;
+  bulb.submerged = true;
+  for (int i = 0; i < 24; ++i) bulb.points.emplace_back(0.4 * std::cos(2 * M_PI * i / 24), -1.8 + 0.4 * std::sin(2 * M_PI * i / 24));
+  st.pieces.push_back(bulb);
+  const SectionGeometry g = station_geometry(st, 80);
+  ASSERT_EQ(g.pieces.size(), 2u);
+  EXPECT_TRUE(g.pieces[1].closed);
+  BemOptions opt;
+  const double w = 2.0;
+  const RadiationSolution r = solve_radiation(g, w, opt);
+  const double amax = r.added_mass.cwiseAbs().maxCoeff(), bmax = r.damping.cwiseAbs().maxCoeff();
+  EXPECT_LT((r.added_mass - r.added_mass.transpose()).cwiseAbs().maxCoeff(), 5e-3 * amax);
+  EXPECT_LT((r.damping - r.damping.transpose()).cwiseAbs().maxCoeff(), 5e-3 * bmax);
+  const double K = w * w / 9.81;
+  for (int j = 0; j < 3; ++j) {
+    const double e = 1025 * 9.81 * 9.81 / (2 * w * w * w) * K * K * (std::norm(r.kochin_plus(j)) + std::norm(r.kochin_minus(j)));
+    EXPECT_NEAR(r.damping(j, j), e, 5e-3 * bmax) << j;
+  }
+  // and the bulb changes the result of the box alone (it is not ignored)
+  SectionGeometry alone;
+  alone.pieces.push_back(g.pieces[0]);
+  EXPECT_GT(std::abs(r.added_mass(1, 1) - solve_radiation(alone, w, opt).added_mass(1, 1)), 1e-2 * amax);
+}
+
+}  // namespace
+}  // namespace driftstrip
