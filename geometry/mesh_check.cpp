@@ -43,40 +43,51 @@ MeshReport check_mesh(TriangleMesh& mesh, const MeshCheckOptions& opt) {
   const double size = (r.bounding_box[1] - r.bounding_box[0]).norm();
 
   // Edge topology from the soup: how many faces use each undirected edge, and in which direction.
-  struct EdgeUse {
-    int count = 0;
-    int forward = 0;
+  // Sorted arrays instead of node-based maps: a 1M-triangle hull has 1.5M edges.
+  struct HalfEdgeKey {
+    int a, b;      // a < b
+    bool forward;  // the face runs a -> b
   };
-  std::map<std::pair<int, int>, EdgeUse> edges;
-  std::set<std::array<int, 3>> face_keys;
+  std::vector<HalfEdgeKey> half_edges;
+  half_edges.reserve(3 * mesh.faces.size());
+  std::vector<std::array<int, 3>> face_keys;
+  face_keys.reserve(mesh.faces.size());
   std::vector<int> parent(mesh.vertices.size());
   std::iota(parent.begin(), parent.end(), 0);
   for (int f = 0; f < r.triangles; ++f) {
     const auto& t = mesh.faces[f];
     std::array<int, 3> key = t;
     std::sort(key.begin(), key.end());
-    if (!face_keys.insert(key).second) ++r.duplicate_faces;
+    face_keys.push_back(key);
     if (face_area_vector(mesh, f).norm() <= 1e-12 * size * size) ++r.degenerate_faces;
     for (int i = 0; i < 3; ++i) {
       int a = t[i], b = t[(i + 1) % 3];
       const bool fwd = a < b;
       if (!fwd) std::swap(a, b);
-      auto& e = edges[{a, b}];
-      ++e.count;
-      if (fwd) ++e.forward;
+      half_edges.push_back({a, b, fwd});
       parent[find_root(parent, a)] = find_root(parent, b);
     }
   }
+  std::sort(face_keys.begin(), face_keys.end());
+  for (std::size_t i = 1; i < face_keys.size(); ++i)
+    if (face_keys[i] == face_keys[i - 1]) ++r.duplicate_faces;
+  std::sort(half_edges.begin(), half_edges.end(),
+            [](const HalfEdgeKey& x, const HalfEdgeKey& y) { return x.a != y.a ? x.a < y.a : x.b < y.b; });
   r.border_z_min_m = INFINITY;
-  for (const auto& [e, u] : edges) {
-    if (u.count == 1) {
+  for (std::size_t i = 0; i < half_edges.size();) {
+    std::size_t j = i;
+    int forward = 0;
+    while (j < half_edges.size() && half_edges[j].a == half_edges[i].a && half_edges[j].b == half_edges[i].b) forward += half_edges[j++].forward;
+    const std::size_t count = j - i;
+    if (count == 1) {
       ++r.border_edges;
-      r.border_z_min_m = std::min({r.border_z_min_m, mesh.vertices[e.first].z(), mesh.vertices[e.second].z()});
-    } else if (u.count > 2) {
+      r.border_z_min_m = std::min({r.border_z_min_m, mesh.vertices[half_edges[i].a].z(), mesh.vertices[half_edges[i].b].z()});
+    } else if (count > 2) {
       ++r.non_manifold_edges;
-    } else if (u.forward != 1) {
+    } else if (forward != 1) {
       ++r.inconsistent_edges;
     }
+    i = j;
   }
   if (r.border_edges == 0) r.border_z_min_m = 0;
   std::set<int> roots;

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
-#include <map>
+#include <numeric>
 #include <tuple>
 
 namespace driftstrip {
@@ -50,16 +50,37 @@ void apply_frame(TriangleMesh& mesh, const MeshFrame& frame) {
 }
 
 int weld_vertices(TriangleMesh& mesh) {
-  std::map<std::tuple<double, double, double>, int> index;
-  std::vector<int> remap(mesh.vertices.size());
-  std::vector<Eigen::Vector3d> unique;
-  unique.reserve(mesh.vertices.size() / 2 + 1);
-  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
-    const auto& v = mesh.vertices[i];
-    auto [it, inserted] = index.emplace(std::make_tuple(v.x(), v.y(), v.z()), static_cast<int>(unique.size()));
-    if (inserted) unique.push_back(v);
-    remap[i] = it->second;
+  // Sort the vertex indices by coordinates and give equal runs one id: O(V log V) and no node
+  // allocations (an STL of 1M triangles carries 3M vertices). Ids follow the first appearance in
+  // the file, so the welded order does not depend on the sort.
+  const std::size_t n = mesh.vertices.size();
+  std::vector<std::uint32_t> order(n);
+  std::iota(order.begin(), order.end(), 0u);
+  auto less = [&](std::uint32_t i, std::uint32_t j) {
+    const auto& a = mesh.vertices[i];
+    const auto& b = mesh.vertices[j];
+    if (a.x() != b.x()) return a.x() < b.x();
+    if (a.y() != b.y()) return a.y() < b.y();
+    if (a.z() != b.z()) return a.z() < b.z();
+    return i < j;
+  };
+  std::sort(order.begin(), order.end(), less);
+  std::vector<std::uint32_t> first(n);  // for each vertex, the smallest index with the same coordinates
+  for (std::size_t k = 0; k < n;) {
+    std::size_t m = k;
+    while (m < n && mesh.vertices[order[m]] == mesh.vertices[order[k]]) first[order[m++]] = order[k];
+    k = m;
   }
+  std::vector<int> remap(n, -1);
+  std::vector<Eigen::Vector3d> unique;
+  unique.reserve(n / 2 + 1);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (first[i] == i) {
+      remap[i] = static_cast<int>(unique.size());
+      unique.push_back(mesh.vertices[i]);
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) remap[i] = remap[first[i]];
   std::vector<std::array<int, 3>> faces;
   faces.reserve(mesh.faces.size());
   int dropped = 0;
