@@ -135,6 +135,22 @@ TEST(Drift, AtZeroSpeedAnObliqueCutSeesTheWaveAtChiPlusBeta) {
     }
 }
 
+TEST(Drift, LongWavePhasesFollowTheConventions) {
+  // docs/conventions.md: x(t) = Re(x e^{i w t}), phase a lead on the crest at the origin. A ship in
+  // long waves follows the surface: head seas, zeta = A cos(w t + k x): heave in phase (0 deg),
+  // pitch (bow down) = -slope = kA sin(w t): -90 deg. Beam seas (waves to port), zeta = A cos(w t - k y):
+  // sway follows the particles, A sin(w t): -90 deg; roll (port up) = slope = kA sin(w t): -90 deg.
+  SeakeepingSolver s = sr108().solver(0.0);
+  auto phase = [](std::complex<double> v) { return std::arg(v) * 180 / M_PI; };
+  const ConditionResult head = s.solve(0.0, 180, omega_of(15.0));
+  EXPECT_NEAR(phase(head.motion_hull(1)), 0.0, 2.0);
+  EXPECT_NEAR(phase(head.motion_hull(3)), -90.0, 2.0);
+  const ConditionResult beam = s.solve(0.0, 90, omega_of(15.0));
+  EXPECT_NEAR(phase(beam.motion_hull(0)), -90.0, 2.0);
+  EXPECT_NEAR(phase(beam.motion_hull(2)), -90.0, 5.0);
+  EXPECT_NEAR(phase(beam.motion_hull(1)), 0.0, 2.0);
+}
+
 TEST(Drift, FrequencyGridInterpolationMatchesDirectSolves) {
   // Sections solved on a 40-point grid of encounter frequencies and interpolated must give the
   // motions of direct solves: measured 1.7e-5 of the largest nondimensional response (4-point
