@@ -13,6 +13,7 @@
 #include "geometry/offset_table.h"
 #include "solver/section_bem.h"
 #include "solver/section_panels.h"
+#include "solver/strip.h"
 
 namespace driftstrip::app {
 namespace {
@@ -96,8 +97,8 @@ int run_section(const SectionArgs& a) {
     << "; docs/conventions.md\n";
   o << "omega_rad_s,mode_i,mode_j,added_mass,damping\n";
   std::ostringstream x;
-  x << "# sectional exciting force per unit wave amplitude (N/m per m; roll N m/m per m), beam seas; phase lead on the crest at "
-       "y = 0\n";
+  x << "# sectional exciting force per unit wave amplitude and length (N/m per m; roll N m/m per m, about the roll axis); beam "
+       "seas (90, 270): exact 2D diffraction; other headings: STF f_j + h_j at zero speed; phase lead on the crest at the origin\n";
   x << "omega_rad_s,heading_deg,mode,froude_krylov_re,froude_krylov_im,diffraction_re,diffraction_im,amplitude,phase_deg\n";
   for (double w : a.omega) {
     const RadiationSolution r = solve_radiation(geom, w, opt);
@@ -109,9 +110,35 @@ int run_section(const SectionArgs& a) {
       }
     for (double h : a.excitation_heading) {
       const double hm = std::fmod(std::fmod(h, 360.0) + 360.0, 360.0);
-      if (std::abs(hm - 90) > 1e-9 && std::abs(hm - 270) > 1e-9)
-        throw InputError("--excitation-heading: a 2D section takes beam seas, 90 (waves to port) or 270 (to starboard)");
-      const SectionExcitation e = solve_beam_diffraction(geom, w, std::abs(hm - 90) < 1e-9 ? +1 : -1, opt);
+      SectionExcitation e;
+      if (std::abs(hm - 90) < 1e-9 || std::abs(hm - 270) < 1e-9) {
+        // beam seas: the exact 2D diffraction problem
+        e = solve_beam_diffraction(geom, w, std::abs(hm - 90) < 1e-9 ? +1 : -1, opt);
+      } else {
+        // oblique seas: STF's sectional f_j + h_j per unit length at x = 0, zero speed (strip.cpp)
+        // (the strip sum takes at least two stations: two half-metre strips at x = -+1e-9 m, whose
+        // phase difference k 2e-9 is far below round-off of the result)
+        StripStation st;
+        st.geometry = geom;
+        st.weight_m = 0.5;
+        std::vector<StripStation> strips(2, st);
+        strips[0].x_m = -1e-9;
+        strips[1].x_m = 1e-9;
+        StripOptions so;
+        so.rho_kg_m3 = a.rho;
+        so.g_m_s2 = a.g;
+        const WaveExcitation f = strip_excitation(strips, {r, r}, make_wave_condition(w, 0.0, hm * M_PI / 180.0, a.g), so);
+        for (int j = 0; j < 3; ++j) {
+          e.froude_krylov(j) = f.froude_krylov(j);
+          e.diffraction(j) = f.diffraction(j);
+          e.total(j) = f.total(j);
+        }
+        // strip.cpp takes roll about the origin; move it to the roll axis: M_c = M_O - (y_c F_z - z_c F_y)
+        auto shift = [&](Eigen::Vector3cd& v) { v(2) -= axis.x() * v(1) - axis.y() * v(0); };
+        shift(e.froude_krylov);
+        shift(e.diffraction);
+        shift(e.total);
+      }
       for (int j = 0; j < 3; ++j)
         x << fmt::format("{:.10g},{:g},{},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g}\n", w, hm, modes[j],
                          e.froude_krylov(j).real(), e.froude_krylov(j).imag(), e.diffraction(j).real(), e.diffraction(j).imag(),
@@ -143,7 +170,7 @@ void add_section_command(CLI::App& app, int& exit_code) {
   s->add_option("--rho", sa->rho, "density (kg/m^3)")->capture_default_str();
   s->add_option("--g", sa->g, "gravity (m/s^2)")->capture_default_str();
   s->add_flag("--no-irregular-removal", sa->no_removal, "do not remove irregular frequencies (for comparison)");
-  s->add_option("--excitation-heading", sa->excitation_heading, "also beam-sea exciting forces: 90 or 270 deg")->delimiter(',');
+  s->add_option("--excitation-heading", sa->excitation_heading, "also the sectional exciting forces at these headings (deg; 90, 270: exact 2D diffraction)")->delimiter(',');
   s->add_option("-o,--output", sa->output, "CSV file (default: standard output)");
   s->callback([sa, &exit_code] { exit_code = run_section(*sa); });
 }

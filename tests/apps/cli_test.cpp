@@ -257,8 +257,23 @@ TEST(Cli, SectionSemicircleAndBadInput) {
   EXPECT_EQ(r.status, 2) << r.out;
   r = run("section --semicircle 1 --omega nan");
   EXPECT_EQ(r.status, 2) << r.out;
-  r = run("section --rectangle 2 1 --omega 1 --excitation-heading 45");
-  EXPECT_EQ(r.status, 2) << r.out;
+  // oblique seas through STF's sectional f + h; at 90 deg both ways must agree (strip.cpp's
+  // diffraction matches the direct 2D solve to 2e-4, tests/solver/strip_test.cpp)
+  r = run("section --rectangle 2 1 --omega 2 --excitation-heading 45,90,89.999");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("2,45,heave,"), std::string::npos) << r.out;
+  auto amplitude = [&](const std::string& key) {
+    const auto p = r.out.find(key);
+    EXPECT_NE(p, std::string::npos) << key;
+    const std::string line = r.out.substr(p, r.out.find('\n', p) - p);
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    std::string c;
+    while (std::getline(ss, c, ',')) cells.push_back(c);
+    return std::stod(cells.at(7));
+  };
+  EXPECT_NEAR(amplitude("2,89.999,heave,"), amplitude("2,90,heave,"), 2e-3 * amplitude("2,90,heave,"));
+  EXPECT_NEAR(amplitude("2,89.999,sway,"), amplitude("2,90,sway,"), 2e-3 * amplitude("2,90,sway,"));
 }
 
 }  // namespace
