@@ -68,9 +68,7 @@ SectionGeometry build_geometry(const SectionArgs& a, std::string& what) {
   const OffsetTable t = parse_offset_table(read_file(a.offsets), a.offsets);
   if (a.station < 1 || a.station > static_cast<int>(t.stations.size()))
     throw InputError(fmt::format("--station must be from 1 to {} for {}", t.stations.size(), a.offsets));
-  int skipped = 0;
-  g = station_geometry(t.stations[a.station - 1], a.panels, &skipped);
-  if (skipped) fmt::print(stderr, "warning: {} submerged pieces of station {} are left out\n", skipped, a.station);
+  g = station_geometry(t.stations[a.station - 1], a.panels);
   what = fmt::format("{} station {} (x = {} m, drift {} deg), {} panels", a.offsets, a.station, t.stations[a.station - 1].x_m,
                      t.drift_deg, a.panels);
   return g;

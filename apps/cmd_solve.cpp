@@ -249,10 +249,6 @@ int run_solve(const SolveArgs& a) {
       table_labels.push_back(fmt::format("beta = {:g} deg", beta_deg));
     }
     SeakeepingSolver solver(std::move(p));
-    if (solver.skipped_submerged_pieces() > 0)
-      fmt::print(stderr,
-                 "warning: drift {} deg: {} fully submerged section pieces (bulb, dome) are left out of the section solver\n",
-                 beta_deg, solver.skipped_submerged_pieces());
     {
       // All encounter frequencies of this drift angle, solved up front on the worker threads.
       std::vector<double> we;

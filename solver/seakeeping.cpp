@@ -73,12 +73,10 @@ double encounter_frequency_hull(double omega, double k, double u, double v, doub
 
 SeakeepingSolver::SeakeepingSolver(SeakeepingProblem problem) : p_(std::move(problem)) {
   for (const auto& s : p_.table.stations) {
-    int skipped = 0;
     StripStation st;
     st.x_m = s.x_m;
     st.weight_m = s.dx_m;
-    st.geometry = station_geometry(s, p_.panels, &skipped);
-    skipped_submerged_ += skipped;
+    st.geometry = station_geometry(s, p_.panels);
     if (!st.geometry.pieces.empty()) stations_.push_back(std::move(st));
   }
   if (stations_.size() < 2) throw std::invalid_argument("fewer than two stations have a wetted section");

@@ -107,8 +107,6 @@ class SeakeepingSolver {
   const std::vector<StripStation>& stations() const { return stations_; }
   const Matrix5d& mass_matrix() const { return mass_; }
   const Matrix5d& restoring_matrix() const { return restoring_; }
-  /// Stations whose submerged pieces were left out (the solver takes waterline-piercing pieces).
-  int skipped_submerged_pieces() const { return skipped_submerged_; }
 
  private:
   const std::vector<RadiationSolution>& sections_at(double omega_e);
@@ -122,7 +120,6 @@ class SeakeepingSolver {
   Matrix5d mass_, restoring_;
   std::map<double, std::vector<RadiationSolution>> cache_;
   long section_solves_ = 0;
-  int skipped_submerged_ = 0;
 };
 
 /// Smallest encounter frequency solved; below it the wave is skipped with a note (following

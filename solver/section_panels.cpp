@@ -111,28 +111,23 @@ SectionContour closed_panel_contour(const SectionPiece& piece, int panels) {
   return c;
 }
 
-SectionGeometry station_geometry(const Station& station, int panels, int* skipped_submerged) {
+SectionGeometry station_geometry(const Station& station, int panels) {
   SectionGeometry g;
-  double perimeter = 0;
+  // Panels are shared out by perimeter over all pieces, at least 8 each; submerged pieces are
+  // closed contours solved in the same system.
   std::vector<double> len;
-  int skipped = 0;
+  double all = 0;
   for (const auto& piece : station.pieces) {
     double l = 0;
     for (std::size_t i = 1; i < piece.points.size(); ++i) l += (piece.points[i] - piece.points[i - 1]).norm();
     len.push_back(l);
-    if (!piece.submerged) perimeter += l;
+    all += l;
   }
-  // Panels are shared out by perimeter over all pieces, at least 8 each; submerged pieces are
-  // closed contours solved in the same system.
-  double all = 0;
-  for (double l : len) all += l;
-  (void)perimeter;
   for (std::size_t k = 0; k < station.pieces.size(); ++k) {
     const int n = std::max(8, static_cast<int>(std::lround(panels * len[k] / all)));
     if (station.pieces[k].submerged) g.pieces.push_back(closed_panel_contour(station.pieces[k], n));
     else g.pieces.push_back(panel_contour(station.pieces[k], n));
   }
-  if (skipped_submerged) *skipped_submerged = skipped;
   return g;
 }
 

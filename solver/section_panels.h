@@ -32,7 +32,6 @@ SectionContour panel_contour(const SectionPiece& piece, int panels, double corne
 /// surface, a dome) as closed counter-clockwise contours uniform in arc length.
 /// @param[in] station offset-table station
 /// @param[in] panels total panels for the station
-/// @param[out] skipped_submerged pieces left out (always 0 now that submerged pieces are solved; may be null)
-SectionGeometry station_geometry(const Station& station, int panels, int* skipped_submerged = nullptr);
+SectionGeometry station_geometry(const Station& station, int panels);
 
 }  // namespace driftstrip

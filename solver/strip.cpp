@@ -77,6 +77,8 @@
 /// ==============================================================================================
 #include "solver/strip.h"
 
+#include "solver/station_hydrostatics.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -237,7 +239,7 @@ PreparedHull prepare(const std::vector<StripStation>& stations, const std::vecto
       const double w = sol.omega_rad_s;
       ps.t = (w * w) * a.cast<Complex>() - kI * w * b.cast<Complex>();
       ps.panels = &sol.panels;
-      ps.area_m2 = section_area(st.geometry);
+      ps.area_m2 = section_properties(st.geometry).area_m2;
       max_area = std::max(max_area, ps.area_m2);
     }
     hull.sections.push_back(std::move(ps));
@@ -312,21 +314,6 @@ std::vector<double> trapezoid_weights(const std::vector<double>& x) {
     w[i + 1] += 0.5 * h;
   }
   return w;
-}
-
-double section_area(const SectionGeometry& g) {
-  double twice = 0;
-  for (const auto& piece : g.pieces) {
-    const auto& p = piece.points;
-    if (p.size() < 2) continue;
-    // Closed polygon: contour plus the waterline segment from the port end back to the starboard end.
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      const Eigen::Vector2d& a = p[i];
-      const Eigen::Vector2d& b = p[(i + 1) % p.size()];
-      twice += a.x() * b.y() - b.x() * a.y();
-    }
-  }
-  return 0.5 * twice;
 }
 
 Eigen::Vector2d roll_axis_of(const RadiationSolution& s) {

@@ -105,11 +105,6 @@ WaveExcitation strip_excitation(const std::vector<StripStation>& stations, const
 /// @return w with Int f dx ~ sum_i w_i f(x_i)
 std::vector<double> trapezoid_weights(const std::vector<double>& x);
 
-/// Area of a section below the waterline (contours closed along z = 0), shoelace formula.
-/// @param[in] g section
-/// @return area in m^2 (>= 0 for correctly oriented contours)
-double section_area(const SectionGeometry& g);
-
 /// Roll axis (y_c, z_c) that the solver used, recovered from its normal_velocity column 2
 /// (n4 = (y - y_c) n_z - (z - z_c) n_y, theory-notes 2.1) by least squares.
 /// @param[in] s section solution (nonempty)
