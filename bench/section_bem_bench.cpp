@@ -105,11 +105,11 @@ void BM_linear_solve(benchmark::State& st) {
   std::vector<double> Gr, Gi, inv(a.N);
   detail::SplitCols B, X;
   for (auto _ : st) {
-    detail::times(S, V, 3, B);
-    detail::normal_matrix(A, Gr, Gi);
-    detail::adjoint_times(A, B, X);
-    detail::cholesky_in_place(a.N, Gr.data(), Gi.data(), inv.data());
-    detail::cholesky_solve(a.N, Gr.data(), Gi.data(), inv.data(), X);
+    detail::times(S, V, 3, B, a.f.isa);
+    detail::normal_matrix(A, Gr, Gi, a.f.isa);
+    detail::adjoint_times(A, B, X, a.f.isa);
+    detail::cholesky_in_place(a.N, Gr.data(), Gi.data(), inv.data(), a.f.isa);
+    detail::cholesky_solve(a.N, Gr.data(), Gi.data(), inv.data(), X, a.f.isa);
     benchmark::DoNotOptimize(X.re.data());
   }
   st.SetLabel(kName[st.range(0)]);

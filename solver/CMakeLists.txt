@@ -12,4 +12,15 @@ add_library(solver STATIC
   seakeeping.cpp
 )
 target_include_directories(solver PUBLIC ${PROJECT_SOURCE_DIR})
+
+# 4-lane AVX2 + FMA panel kernels, compiled with those flags in their own translation unit only and chosen
+# at run time when the CPU has them (resolve_isa), so that the binary runs on any x86-64 CPU and the
+# ccache key stays exact (no -march=native). Off on other processors and compilers.
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag("-mavx2 -mfma" DRIFTSTRIP_COMPILER_HAS_AVX2)
+if(DRIFTSTRIP_COMPILER_HAS_AVX2 AND CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  target_sources(solver PRIVATE detail/green_kernels_avx2.cpp)
+  set_source_files_properties(detail/green_kernels_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+  target_compile_definitions(solver PUBLIC DRIFTSTRIP_HAVE_AVX2_KERNELS=1)  # public: dense_kernels.h is inline
+endif()
 target_link_libraries(solver PUBLIC geometry_core Eigen3::Eigen Threads::Threads)

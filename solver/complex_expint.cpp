@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace driftstrip {
 namespace {
@@ -74,6 +75,80 @@ cd exp_e1_asymptotic(cd z) {
   return sum;
 }
 
+/// Taylor expansions of F(z) = e^z E1(z) (upper side) about the centres of unit cells covering the part of
+/// the second quadrant where the continued fraction would otherwise run, 6 < |z| < 40, Re z <= 0, Im z >= 0
+/// (the 2D Green function at larger K r3 needs exactly these arguments, and the continued fraction costs
+/// 20-60 complex divisions there). F' = F - 1/z gives the coefficients a_n = F^(n)(z0)/n! by the forward
+/// recursion a_n = a_{n-1}/n - (-1)^{n-1}/(n z0^n), stable since the error of a_{n-1} is divided by n; F is
+/// analytic but at z = 0, and the upper-side values continue analytically across the negative real axis,
+/// so the expansion about a centre at Im z0 = 1/2 also gives the upper-side value ON the cut. Each cell
+/// keeps terms until two consecutive |a_n| (h/sqrt 2)^n fall below 1e-17 |F(z0)|: 13-19 terms, relative
+/// error 2e-16 against mpmath beyond the error of F(z0) itself (which is the continued fraction's, ~1e-15;
+/// checked against mpmath in the tests). Built once per process (1,600 cells, about 1 ms).
+class TaylorTable {
+ public:
+  static constexpr int kCells = 40;  ///< per axis: -Re z and Im z in [0, 40), cells of size 1
+  TaylorTable() {
+    offset_.reserve(kCells * kCells + 1);
+    for (int iv = 0; iv < kCells; ++iv) {
+      for (int ix = 0; ix < kCells; ++ix) {
+        offset_.push_back(static_cast<int>(coef_.size()));
+        const cd z0 = centre(iv, ix);
+        if (std::abs(z0) < 4.5) continue;  // never used: |z| <= 6 is the power series
+        const cd f0 = exp_e1_continued_fraction(z0);
+        const double rho = std::sqrt(0.5), floor = 1e-17 * std::abs(f0);
+        const cd inv_z0 = recip(z0);
+        cd a = f0, pw = 1.0;  // pw = z0^-n
+        double rn = 1.0;      // rho^n
+        coef_.push_back(a);
+        for (int n = 1, small = 0; n < 60 && small < 2; ++n) {
+          pw *= inv_z0;
+          rn *= rho;
+          a = a / static_cast<double>(n) - ((n - 1) % 2 == 0 ? 1.0 : -1.0) * pw / static_cast<double>(n);
+          coef_.push_back(a);
+          small = std::abs(a) * rn < floor ? small + 1 : 0;
+        }
+      }
+    }
+    offset_.push_back(static_cast<int>(coef_.size()));
+  }
+  /// @param[in] z  Re z <= 0, Im z >= 0, 6 < |z| < 40.
+  /// @return e^z E1(z).
+  cd eval(cd z) const {
+    const int iv = std::min(kCells - 1, static_cast<int>(-z.real()));
+    const int ix = std::min(kCells - 1, static_cast<int>(z.imag()));
+    const int c = iv * kCells + ix;
+    const cd d = z - centre(iv, ix);
+    const cd* a = coef_.data() + offset_[c];
+    const int n = offset_[c + 1] - offset_[c];
+    // Horner in d^2 on the even and odd coefficients (two independent chains)
+    const double d2r = d.real() * d.real() - d.imag() * d.imag(), d2i = 2.0 * d.real() * d.imag();
+    double er = 0.0, ei = 0.0, orr = 0.0, oi = 0.0;
+    const int top = n - 1;
+    for (int k = (top % 2 == 0 ? top : top - 1); k >= 0; k -= 2) {
+      const double tr = er * d2r - ei * d2i + a[k].real();
+      ei = er * d2i + ei * d2r + a[k].imag();
+      er = tr;
+    }
+    for (int k = (top % 2 == 1 ? top : top - 1); k >= 1; k -= 2) {
+      const double tr = orr * d2r - oi * d2i + a[k].real();
+      oi = orr * d2i + oi * d2r + a[k].imag();
+      orr = tr;
+    }
+    return {er + (d.real() * orr - d.imag() * oi), ei + (d.real() * oi + d.imag() * orr)};
+  }
+
+ private:
+  static cd centre(int iv, int ix) { return {-(iv + 0.5), ix + 0.5}; }
+  std::vector<int> offset_;
+  std::vector<cd> coef_;
+};
+
+const TaylorTable& taylor_table() {
+  static const TaylorTable table;  // thread-safe initialisation (C++11 magic statics)
+  return table;
+}
+
 /// e^z E1(z) in the closed upper half plane.
 /// @param[in] z  argument with Im z >= +0 (a -0.0 imaginary part must already have been made +0).
 /// @param[in] scaled  true: return e^z E1(z); false: return E1(z).
@@ -87,6 +162,10 @@ cd e1_upper(cd z, bool scaled) {
       return scaled ? std::exp(z) * e1 : e1;
     }
     case Method::kContinuedFraction: {
+      if (z.real() <= 0.0 && r > 6.0 && r < 40.0) {
+        const cd s = taylor_table().eval(z);
+        return scaled ? s : std::exp(-z) * s;
+      }
       const cd s = r > 1e100 ? 1.0 / z : exp_e1_continued_fraction(z);
       return scaled ? s : std::exp(-z) * s;
     }

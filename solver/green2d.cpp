@@ -138,6 +138,29 @@ namespace detail {
 double fast_atan2(double y, double x) { return atan2_cephes(y, x); }
 }  // namespace detail
 
+KernelIsa resolve_isa(KernelIsa requested) {
+  if (requested == KernelIsa::kScalar) return KernelIsa::kScalar;
+#ifdef DRIFTSTRIP_HAVE_AVX2_KERNELS
+  // Both requested and automatic run AVX2 only where the CPU has it (the kernels also use FMA).
+  static const bool cpu_has = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  return cpu_has ? KernelIsa::kAvx2 : KernelIsa::kScalar;
+#else
+  return KernelIsa::kScalar;
+#endif
+}
+
+const char* isa_name(KernelIsa isa) {
+  switch (isa) {
+    case KernelIsa::kAutomatic:
+      return "automatic";
+    case KernelIsa::kScalar:
+      return "scalar";
+    case KernelIsa::kAvx2:
+      return "avx2";
+  }
+  return "unknown";
+}
+
 WaveNode wave_node(double V, double X) {
   const double eV = std::exp(-V);
   const cd exp_mZ(eV * std::cos(X), eV * std::sin(X));
@@ -178,9 +201,15 @@ GreenPoint green2d(const Eigen::Vector2d& p, const Eigen::Vector2d& q, double K)
 
 namespace detail {
 
-PolylineFrames make_frames(const std::vector<Eigen::Vector2d>& nodes, const std::vector<Eigen::Vector2d>& normals) {
+PolylineFrames make_frames(const std::vector<Eigen::Vector2d>& nodes, const std::vector<Eigen::Vector2d>& normals,
+                           KernelIsa isa) {
   PolylineFrames pf;
   pf.nodes = nodes;
+  pf.isa = resolve_isa(isa);
+  for (const Eigen::Vector2d& q : nodes) {
+    pf.qy.push_back(q.x());
+    pf.qz.push_back(q.y());
+  }
   const std::size_t m = nodes.size();
   pf.panels.resize(m > 0 ? m - 1 : 0);
   for (std::size_t j = 0; j + 1 < m; ++j) {
@@ -193,6 +222,11 @@ PolylineFrames make_frames(const std::vector<Eigen::Vector2d>& nodes, const std:
     f.am = Eigen::Vector2d(f.a.x(), -f.a.y());
     f.tm = Eigen::Vector2d(f.t.x(), -f.t.y());
     f.nm = Eigen::Vector2d(f.n.x(), -f.n.y());
+    pf.ty.push_back(f.t.x());
+    pf.tz.push_back(f.t.y());
+    pf.ny.push_back(f.n.x());
+    pf.nz.push_back(f.n.y());
+    pf.L.push_back(f.L);
   }
   return pf;
 }
@@ -211,6 +245,12 @@ PolylineWave make_wave(const PolylineFrames& f, double K) {
     w.src_plus[k] = cd(e * c, -e * s);
     w.src_minus[k] = cd(e * c, e * s);
   }
+  w.src_re.resize(m);
+  w.src_im.resize(m);
+  for (std::size_t k = 0; k < m; ++k) {
+    w.src_re[k] = w.src_plus[k].real();
+    w.src_im[k] = w.src_plus[k].imag();
+  }
   return w;
 }
 
@@ -218,6 +258,20 @@ void geometry_row(const PolylineFrames& pf, const Eigen::Vector2d& p, int self_p
                   double* sg, double* dg) {
   const int m = pf.node_count();
   const double y = p.x(), z = p.y();
+#ifdef DRIFTSTRIP_HAVE_AVX2_KERNELS
+  if (pf.isa == KernelIsa::kAvx2) {
+    constexpr int kStackAvx = 768;
+    double sbuf[kStackAvx];
+    std::vector<double> sheap;
+    double* scratch = sbuf;
+    if (3 * m > kStackAvx) {
+      sheap.resize(3 * static_cast<std::size_t>(m));
+      scratch = sheap.data();
+    }
+    avx2::geometry_row(pf.kernel(), y, z, self_panel, half_log_r3, arg_mZ, sg, dg, scratch);
+    return;
+  }
+#endif
   constexpr double kHalfPi = 0.5 * kPi;
   // Per node: log r1^2, log r3^2, the polar angle of q - p and that of q' - p (the latter from arg(-Z)).
   // Small fixed-size scratch on the stack for the usual sizes, heap beyond.
@@ -263,6 +317,73 @@ void geometry_row(const PolylineFrames& pf, const Eigen::Vector2d& p, int self_p
   }
 }
 
+#ifdef DRIFTSTRIP_HAVE_AVX2_KERNELS
+/// wave_row through the AVX2 kernels: the vector node stage, the nodes it leaves (continued fraction,
+/// asymptotic expansion, Z = 0) by the scalar make_wave_node, the vector panel stage, and the panels that
+/// cross the vertical through p split in two by the scalar regular_piece, exactly as in wave_row.
+static void wave_row_avx2(const PolylineFrames& pf, const PolylineWave& w, const Eigen::Vector2d& p, cd fld_plus,
+                   const double* half_log_r3, const double* arg_mZ, const double* sg, const double* dg, double* g_re, double* g_im,
+                   double* d_re, double* d_im) {
+  const int m = pf.node_count();
+  const double y = p.x(), z = p.y(), K = w.K;
+  constexpr int kStack = 256;
+  double dbuf[6 * kStack];
+  int ibuf[2 * kStack];
+  std::vector<double> dheap;
+  std::vector<int> iheap;
+  double* base = dbuf;
+  int* rest = ibuf;
+  if (m > kStack) {
+    dheap.resize(6 * static_cast<std::size_t>(m));
+    iheap.resize(2 * static_cast<std::size_t>(m));
+    base = dheap.data();
+    rest = iheap.data();
+  }
+  int* crossing = rest + m;
+  KernelNodes nodes{base, base + m, base + 2 * m, base + 3 * m, base + 4 * m, base + 5 * m};
+  const KernelPolyline poly = pf.kernel();
+  const KernelWave kw = w.kernel();
+  const int nrest = avx2::wave_nodes(poly, kw, y, z, fld_plus.real(), fld_plus.imag(), half_log_r3, arg_mZ, nodes, rest);
+  for (int r = 0; r < nrest; ++r) {
+    const int k = rest[r];
+    const Eigen::Vector2d& q = pf.nodes[k];
+    const double dy = y - q.x();
+    const double V = -K * std::min(0.0, z + q.y()), X = K * std::abs(dy);
+    const WaveNode node =
+        make_wave_node(V, X, cd(nodes.E_re[k], nodes.E_im[k]), cd(w.log_K + half_log_r3[k], arg_mZ[k]));
+    nodes.H_re[k] = node.H.real();
+    nodes.H_im[k] = node.H.imag();
+    nodes.ZL_re[k] = node.Z_log_mZ.real();
+    nodes.ZL_im[k] = node.Z_log_mZ.imag();
+  }
+  const int ncross = avx2::wave_panels(poly, kw, y, nodes, sg, dg, g_re, g_im, d_re, d_im, crossing);
+  auto node_at = [&](int k) {
+    WaveNode n;
+    n.H = cd(nodes.H_re[k], nodes.H_im[k]);
+    n.exp_mZ = cd(nodes.E_re[k], nodes.E_im[k]);
+    n.Z_log_mZ = cd(nodes.ZL_re[k], nodes.ZL_im[k]);
+    return n;
+  };
+  for (int r = 0; r < ncross; ++r) {
+    const int j = crossing[r];
+    const PolylineFrames::Frame& f = pf.panels[j];
+    PanelIntegral acc;
+    acc.g = sg[j];
+    acc.dg_dn = dg[j];
+    const double da = y - f.a.x(), db = y - pf.nodes[j + 1].x();
+    const double s_star = da / f.t.x();
+    const double V = std::max(0.0, -K * (z + f.a.y() + s_star * f.t.y()));
+    const WaveNode mid = wave_node(V, 0.0);
+    regular_piece(node_at(j), mid, f.t, f.n, da > 0.0 ? 1.0 : -1.0, s_star, K, w.c_len, acc);
+    regular_piece(mid, node_at(j + 1), f.t, f.n, db > 0.0 ? 1.0 : -1.0, f.L - s_star, K, w.c_len, acc);
+    g_re[j] = acc.g.real();
+    g_im[j] = acc.g.imag();
+    d_re[j] = acc.dg_dn.real();
+    d_im[j] = acc.dg_dn.imag();
+  }
+}
+#endif
+
 void wave_row(const PolylineFrames& pf, const PolylineWave& w, const Eigen::Vector2d& p, const double* half_log_r3,
               const double* arg_mZ, const double* sg, const double* dg, double* g_re, double* g_im, double* d_re, double* d_im) {
   const int m = pf.node_count();
@@ -272,6 +393,12 @@ void wave_row(const PolylineFrames& pf, const PolylineWave& w, const Eigen::Vect
   const double ez = std::exp(K * z);
   const cd fld_plus(ez * std::cos(K * y), ez * std::sin(K * y));
   const cd fld_minus = std::conj(fld_plus);
+#ifdef DRIFTSTRIP_HAVE_AVX2_KERNELS
+  if (pf.isa == KernelIsa::kAvx2) {
+    wave_row_avx2(pf, w, p, fld_plus, half_log_r3, arg_mZ, sg, dg, g_re, g_im, d_re, d_im);
+    return;
+  }
+#endif
   constexpr int kStack = 256;
   WaveNode buf[kStack];
   std::vector<WaveNode> heap;

@@ -373,16 +373,17 @@ InternalSolution SectionSolver::Impl::solve(double omega, const std::vector<int>
   }
   for (int i = 0; i < N; ++i) A.row_re(i)[i] += kPi;
   SplitCols B;
-  detail::times(S, Vn, kRad, B);
+  const KernelIsa isa = frames.front().isa;
+  detail::times(S, Vn, kRad, B, isa);
 
   sol.phi.resize(N, nrhs);
   if (M > 0 && !opt.least_squares_by_qr) {
     std::vector<double> Gr, Gi, inv_diag(N);
-    detail::normal_matrix(A, Gr, Gi);
+    detail::normal_matrix(A, Gr, Gi, isa);
     SplitCols X;
-    detail::adjoint_times(A, B, X);
-    detail::cholesky_in_place(N, Gr.data(), Gi.data(), inv_diag.data());
-    detail::cholesky_solve(N, Gr.data(), Gi.data(), inv_diag.data(), X);
+    detail::adjoint_times(A, B, X, isa);
+    detail::cholesky_in_place(N, Gr.data(), Gi.data(), inv_diag.data(), isa);
+    detail::cholesky_solve(N, Gr.data(), Gi.data(), inv_diag.data(), X, isa);
     for (int c = 0; c < nrhs; ++c) {
       for (int j = 0; j < N; ++j) sol.phi(j, c) = cd(X.col_re(c)[j], X.col_im(c)[j]);
     }
@@ -598,7 +599,7 @@ SectionSolver::SectionSolver(const SectionGeometry& g, const BemOptions& opt) : 
   for (std::size_t pc = 0; pc < s.disc.nodes.size(); ++pc) {
     s.node_offset.push_back(s.total_nodes);
     s.total_nodes += static_cast<int>(s.disc.nodes[pc].size());
-    s.frames.push_back(detail::make_frames(s.disc.nodes[pc], s.disc.normals[pc]));
+    s.frames.push_back(detail::make_frames(s.disc.nodes[pc], s.disc.normals[pc], opt.kernels));
   }
   std::vector<Vector2d> mid;
   std::vector<int> self;

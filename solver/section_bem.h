@@ -16,6 +16,8 @@
 // is Re(X e^{+i omega t}) (the STF 1970 / seakeeping convention). Real results (a, b, |A|) are unaffected.
 #pragma once
 
+#include "solver/kernel_isa.h"
+
 #include <Eigen/Core>
 
 #include <complex>
@@ -53,6 +55,9 @@ struct BemOptions {
   /// Added: solve the lid-augmented least-squares system with Eigen::ColPivHouseholderQR instead of the
   /// (faster) normal equations with Cholesky. For cross-checking; results agree to ~1e-10.
   bool least_squares_by_qr = false;
+  /// Added: instruction set of the panel kernels (results agree to rounding, ~1e-13 relative; the tests
+  /// compare the two). kAutomatic: AVX2 + FMA where the CPU has them.
+  KernelIsa kernels = KernelIsa::kAutomatic;
 };
 
 /// One straight panel. normal points out of the body into the fluid: for the prescribed point order

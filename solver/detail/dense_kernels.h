@@ -4,7 +4,9 @@
 // of the API; in a header so that the benchmark can time the linear solve on its own.
 #pragma once
 
+#include "solver/detail/kernel_abi.h"
 #include "solver/detail/simd2.h"
+#include "solver/kernel_isa.h"
 
 #include <Eigen/Core>
 
@@ -62,10 +64,19 @@ struct SplitCols {
 /// k >= j), as a sum of rank-4 updates over the rows of A (contiguous axpy over k, no dot-product chains).
 /// @param[in]  A       m x n, row-major split.
 /// @param[out] Gr, Gi  n * n, lower triangle filled, the rest zero.
-inline void normal_matrix(const SplitRows& A, std::vector<double>& Gr, std::vector<double>& Gi) {
+/// @param[in]  isa     resolved instruction set (kAvx2: the vector kernel of green_kernels_avx2.cpp).
+inline void normal_matrix(const SplitRows& A, std::vector<double>& Gr, std::vector<double>& Gi, KernelIsa isa = KernelIsa::kScalar) {
   const int m = A.rows, n = A.cols;
   Gr.assign(static_cast<std::size_t>(n) * n, 0.0);
   Gi.assign(static_cast<std::size_t>(n) * n, 0.0);
+#ifdef DRIFTSTRIP_HAVE_AVX2_KERNELS
+  if (isa == KernelIsa::kAvx2) {
+    avx2::normal_matrix(m, n, A.re.data(), A.im.data(), Gr.data(), Gi.data());
+    return;
+  }
+#else
+  (void)isa;
+#endif
   int i = 0;
   for (; i + 4 <= m; i += 4) {
     const double *r0 = A.row_re(i), *r1 = A.row_re(i + 1), *r2 = A.row_re(i + 2), *r3 = A.row_re(i + 3);
@@ -111,8 +122,9 @@ inline void normal_matrix(const SplitRows& A, std::vector<double>& Gr, std::vect
 /// @param[in]     n         order.
 /// @param[in,out] Gr, Gi    lower triangle of G on input, L on output.
 /// @param[out]    inv_diag  1 / L_jj.
+/// @param[in]     isa       resolved instruction set of the trailing update.
 /// @throws std::runtime_error if G is not numerically positive definite.
-inline void cholesky_in_place(int n, double* Gr, double* Gi, double* inv_diag) {
+inline void cholesky_in_place(int n, double* Gr, double* Gi, double* inv_diag, KernelIsa isa = KernelIsa::kScalar) {
   for (int j = 0; j < n; ++j) {
     double* cr = Gr + static_cast<std::size_t>(j) * n;
     double* ci = Gi + static_cast<std::size_t>(j) * n;
@@ -127,6 +139,14 @@ inline void cholesky_in_place(int n, double* Gr, double* Gi, double* inv_diag) {
       cr[i] *= inv;
       ci[i] *= inv;
     }
+#ifdef DRIFTSTRIP_HAVE_AVX2_KERNELS
+    if (isa == KernelIsa::kAvx2) {
+      avx2::cholesky_update(n, j, Gr, Gi);
+      continue;
+    }
+#else
+    (void)isa;
+#endif
     for (int k = j + 1; k < n; ++k) {  // G(i, k) -= L(i, j) conj(L(k, j)), i >= k
       const double fr = cr[k], fi = ci[k];
       double* kr = Gr + static_cast<std::size_t>(k) * n;
@@ -146,7 +166,17 @@ inline void cholesky_in_place(int n, double* Gr, double* Gi, double* inv_diag) {
 /// @param[in]     Lr, Li     factor (column-major split, lower triangle).
 /// @param[in]     inv_diag   1 / L_jj.
 /// @param[in,out] X          right-hand sides on input, solutions on output.
-inline void cholesky_solve(int n, const double* Lr, const double* Li, const double* inv_diag, SplitCols& X) {
+/// @param[in]     isa        resolved instruction set.
+inline void cholesky_solve(int n, const double* Lr, const double* Li, const double* inv_diag, SplitCols& X,
+                           KernelIsa isa = KernelIsa::kScalar) {
+#ifdef DRIFTSTRIP_HAVE_AVX2_KERNELS
+  if (isa == KernelIsa::kAvx2) {
+    avx2::cholesky_solve(n, X.cols, Lr, Li, inv_diag, X.re.data(), X.im.data());
+    return;
+  }
+#else
+  (void)isa;
+#endif
   for (int c = 0; c < X.cols; ++c) {
     double* xr = X.col_re(c);
     double* xi = X.col_im(c);
@@ -190,9 +220,18 @@ inline void cholesky_solve(int n, const double* Lr, const double* Li, const doub
 /// @param[in]  A  m x n.
 /// @param[in]  B  m x r.
 /// @param[out] X  n x r.
-inline void adjoint_times(const SplitRows& A, const SplitCols& B, SplitCols& X) {
+/// @param[in]  isa  resolved instruction set.
+inline void adjoint_times(const SplitRows& A, const SplitCols& B, SplitCols& X, KernelIsa isa = KernelIsa::kScalar) {
   const int m = A.rows, n = A.cols;
   X.resize(n, B.cols);
+#ifdef DRIFTSTRIP_HAVE_AVX2_KERNELS
+  if (isa == KernelIsa::kAvx2) {
+    avx2::adjoint_times(m, n, B.cols, A.re.data(), A.im.data(), B.re.data(), B.im.data(), X.re.data(), X.im.data());
+    return;
+  }
+#else
+  (void)isa;
+#endif
   for (int i = 0; i < m; ++i) {
     const double *ar = A.row_re(i), *ai = A.row_im(i);
     for (int c = 0; c < B.cols; ++c) {
@@ -215,9 +254,18 @@ inline void adjoint_times(const SplitRows& A, const SplitCols& B, SplitCols& X) 
 /// @param[in]  V       n x r.
 /// @param[in]  n_real  number of leading real columns of V.
 /// @param[out] B       m x r.
-inline void times(const SplitRows& S, const SplitCols& V, int n_real, SplitCols& B) {
+/// @param[in]  isa     resolved instruction set.
+inline void times(const SplitRows& S, const SplitCols& V, int n_real, SplitCols& B, KernelIsa isa = KernelIsa::kScalar) {
   const int m = S.rows, n = S.cols;
   B.resize(m, V.cols);
+#ifdef DRIFTSTRIP_HAVE_AVX2_KERNELS
+  if (isa == KernelIsa::kAvx2) {
+    avx2::times(m, n, V.cols, n_real, S.re.data(), S.im.data(), V.re.data(), V.im.data(), B.re.data(), B.im.data());
+    return;
+  }
+#else
+  (void)isa;
+#endif
   using detail::V2;
   for (int i = 0; i < m; ++i) {
     const double *sr = S.row_re(i), *si = S.row_im(i);

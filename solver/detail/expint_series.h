@@ -4,6 +4,8 @@
 // complex_expint.h for the algorithm, the sources and the branch conventions.
 #pragma once
 
+#include "solver/detail/expint_tables.h"
+
 #include <algorithm>
 #include <cmath>
 #include <complex>
@@ -12,7 +14,6 @@ namespace driftstrip {
 std::complex<double> exp_e1(std::complex<double> z);  // complex_expint.h
 namespace detail {
 
-inline constexpr double kEulerGamma = 0.57721566490153286060651209008240243;
 
 /// Which of the three expansions evaluates E1 at a point of the closed upper half plane.
 enum class Method { kSeries, kContinuedFraction, kAsymptotic };
@@ -36,34 +37,6 @@ inline Method choose_method(double x, double r2) {
   return Method::kContinuedFraction;
 }
 
-/// Tables for the power series of Ein: coefficients c_n = (-1)^{n+1}/(n n!) (A&S 5.1.11) and, per bucket
-/// of |z| of width 1/4, the number of Horner steps per chain J such that the omitted terms
-/// |z|^n/(n n!), n > 4J, are below 1e-17 min(|z|, 1) (relative to |Ein| ~ |z| for small |z|).
-inline constexpr int kMaxDegree = 168;  // 4 * 42; enough for |z| < 40 (the series region)
-inline constexpr int kBuckets = 161;    // |z| in [0, 40] in steps of 1/4
-struct SeriesTables {
-  double c[kMaxDegree + 1];
-  int steps[kBuckets];
-  constexpr SeriesTables() : c(), steps() {
-    double fact = 1.0;
-    for (int n = 1; n <= kMaxDegree; ++n) {
-      fact *= n;
-      c[n] = ((n % 2) != 0 ? 1.0 : -1.0) / (n * fact);
-    }
-    for (int b = 0; b < kBuckets; ++b) {
-      const double R = b == 0 ? 0.25 : 0.25 * b;  // upper edge of the bucket
-      const double floor = 1e-17 * (R < 1.0 ? R : 1.0);
-      double term = 1.0;  // R^n / n!
-      int n = 1;
-      for (; n < kMaxDegree; ++n) {
-        term *= R / n;
-        if (term / n <= floor) break;
-      }
-      steps[b] = (n + 3) / 4;
-    }
-  }
-};
-inline constexpr SeriesTables kSeries{};
 
 /// Power series of the entire function Ein(z) = sum_{n>=1} (-1)^{n+1} z^n/(n n!) (A&S 5.1.11), by Horner's
 /// rule split into four interleaved chains, Ein = z (Q0(w) + z Q1(w) + z^2 Q2(w) + z^3 Q3(w)), w = z^4,

@@ -12,6 +12,9 @@
 // same, bit for bit, as computing both stages together.
 #pragma once
 
+#include "solver/detail/kernel_abi.h"
+#include "solver/kernel_isa.h"
+
 #include <Eigen/Core>
 
 #include <complex>
@@ -29,6 +32,11 @@ struct PolylineFrames {
   };
   std::vector<Eigen::Vector2d> nodes;
   std::vector<Frame> panels;  ///< panel j joins nodes[j] and nodes[j+1]
+  /// The same as structure-of-arrays for the vector kernels: nodes (qy, qz), per panel t, n, L.
+  std::vector<double> qy, qz, ty, tz, ny, nz, L;
+  KernelIsa isa = KernelIsa::kScalar;  ///< resolved instruction set of geometry_row / wave_row
+  /// @return the kernel view of the arrays.
+  KernelPolyline kernel() const { return {node_count(), qy.data(), qz.data(), ty.data(), tz.data(), ny.data(), nz.data(), L.data()}; }
   /// @return number of nodes.
   int node_count() const { return static_cast<int>(nodes.size()); }
   /// @return number of panels.
@@ -37,14 +45,19 @@ struct PolylineFrames {
 
 /// @param[in] nodes    polyline nodes, z <= 0.
 /// @param[in] normals  unit normal of each panel.
+/// @param[in] isa      instruction set for geometry_row / wave_row (resolved here).
 /// @return the frames.
-PolylineFrames make_frames(const std::vector<Eigen::Vector2d>& nodes, const std::vector<Eigen::Vector2d>& normals);
+PolylineFrames make_frames(const std::vector<Eigen::Vector2d>& nodes, const std::vector<Eigen::Vector2d>& normals,
+                           KernelIsa isa = KernelIsa::kAutomatic);
 
 /// Per-frequency data of one polyline: the source factors e^{K zeta -/+ i K xi} of e^{-Z}.
 struct PolylineWave {
   double K = 0.0, log_K = 0.0;
   double c_len = 0.0;  ///< 2 (1 + log K)
   std::vector<std::complex<double>> src_plus, src_minus;
+  std::vector<double> src_re, src_im;  ///< src_plus as structure-of-arrays
+  /// @return the kernel view.
+  KernelWave kernel() const { return {K, log_K, c_len, src_re.data(), src_im.data()}; }
 };
 
 /// @param[in] f  frames.

@@ -159,5 +159,25 @@ TEST(ComplexExpint, SpecialValues) {
   EXPECT_LT(rel_err(exp_e1(cd(1e8, 1e8)), 1.0 / cd(1e8, 1e8)), 1e-7);
 }
 
+struct TaylorRow {
+  double zr, zi, sr, si;
+};
+const TaylorRow kTaylorGrid[] = {
+#include "e1_taylor_reference_mpmath.inc"
+};
+
+TEST(ComplexExpint, TaylorTableRegionAgainstMpmath) {
+  // 6 < |z| < 40 in the second quadrant, where e^z E1 comes from the Taylor table (cell centres, edges,
+  // the cut with its upper-side value, random points). Reference: mpmath at 40 digits.
+  double worst = 0.0;
+  for (const TaylorRow& g : kTaylorGrid) {
+    const cd z(g.zr, g.zi), ref(g.sr, g.si);
+    const double e = rel_err(exp_e1(z), ref);
+    EXPECT_LT(e, 1e-13) << "z = " << z << " got " << exp_e1(z) << " ref " << ref;
+    worst = std::max(worst, e);
+  }
+  std::printf("[ worst ] e^zE1 %.2e over %zu Taylor-region points\n", worst, sizeof(kTaylorGrid) / sizeof(kTaylorGrid[0]));
+}
+
 }  // namespace
 }  // namespace driftstrip

@@ -647,5 +647,43 @@ TEST(SectionSolver, CachedSweepIdenticalToFreeFunctions) {
   EXPECT_THROW(SectionSolver(SectionGeometry{}, o), std::invalid_argument);
 }
 
+// The AVX2 + FMA kernels (green_kernels_avx2.cpp) compute the formulas of the scalar reference code lane by
+// lane, so the two must agree to rounding: on an asymmetric trapezoid with a submerged bulb beside it (two
+// pieces, a closed contour, panels crossing the vertical of the field points), from K B = 0.02 (series
+// only) to K B = 60 (Taylor table and asymptotic E1, M = 20 lid points).
+TEST(SectionSolver, Avx2KernelsAgreeWithScalarReference) {
+  if (resolve_isa(KernelIsa::kAvx2) != KernelIsa::kAvx2) GTEST_SKIP() << "CPU or build without AVX2 + FMA";
+  BemOptions scalar, vec;
+  scalar.kernels = KernelIsa::kScalar;
+  vec.kernels = KernelIsa::kAvx2;
+  SectionGeometry g{{polygon({{-1.0, 0.0}, {-0.4, -1.0}, {1.0, -1.0}, {1.0, 0.0}}, {13, 17, 11})}};
+  SectionContour bulb;
+  bulb.closed = true;
+  for (int i = 0; i < 15; ++i) {
+    const double th = 2.0 * kPi * i / 15;
+    bulb.points.emplace_back(2.0 + 0.3 * std::cos(th), -0.8 + 0.3 * std::sin(th));
+  }
+  g.pieces.push_back(bulb);
+  SectionSolver a(g, scalar), b(g, vec);
+  double worst = 0.0;
+  for (double KB : {0.02, 0.5, 2.0, 8.0, 20.0, 60.0}) {
+    const double omega = std::sqrt(KB / 2.0 * scalar.g_m_s2);
+    const SectionHydrodynamics x = a.solve(omega), y = b.solve(omega);
+    const double am = x.radiation.added_mass.cwiseAbs().maxCoeff(), bm = x.radiation.damping.cwiseAbs().maxCoeff();
+    const double ea = (x.radiation.added_mass - y.radiation.added_mass).cwiseAbs().maxCoeff() / am;
+    const double eb = (x.radiation.damping - y.radiation.damping).cwiseAbs().maxCoeff() / std::max(bm, 1e-3 * am);
+    const double ep = (x.radiation.potential - y.radiation.potential).cwiseAbs().maxCoeff() /
+                      x.radiation.potential.cwiseAbs().maxCoeff();
+    const double ex = (x.excitation_plus.total - y.excitation_plus.total).norm() / x.excitation_plus.total.norm() +
+                      (x.excitation_minus.total - y.excitation_minus.total).norm() / x.excitation_minus.total.norm();
+    EXPECT_LT(ea, 1e-11) << KB;
+    EXPECT_LT(eb, 1e-11) << KB;
+    EXPECT_LT(ep, 1e-11) << KB;
+    EXPECT_LT(ex, 1e-11) << KB;
+    worst = std::max({worst, ea, eb, ep, ex});
+  }
+  std::printf("[ worst ] avx2 vs scalar: %.2e\n", worst);
+}
+
 }  // namespace
 }  // namespace driftstrip

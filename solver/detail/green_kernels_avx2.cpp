@@ -1,0 +1,449 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Internal: 4-lane AVX2 + FMA versions of the hot loops of the section panel method (green2d.cpp
+// geometry_row / wave_row, dense_kernels.h). Compiled with -mavx2 -mfma and called only when the CPU has
+// both (resolve_isa in green2d.cpp). Each function computes the same formulas as its scalar reference, lane by
+// lane over consecutive nodes or panels; the results differ from the scalar ones only by rounding (fused
+// multiply-adds, and log/atan2 by the polynomials below instead of libm), which the tests bound.
+//
+// Everything here has internal linkage except the entry points declared in kernel_abi.h, and this file
+// includes no header with inline code of external linkage (see kernel_abi.h for why).
+#include "solver/detail/kernel_abi.h"
+#include "solver/detail/expint_tables.h"
+
+#include <immintrin.h>
+
+namespace driftstrip {
+namespace detail {
+namespace avx2 {
+namespace {
+
+using v4 = __m256d;
+constexpr double kPi = 3.14159265358979323846264338327950288;
+constexpr int kW = 4;
+
+inline v4 set1(double x) { return _mm256_set1_pd(x); }
+inline v4 load(const double* p) { return _mm256_loadu_pd(p); }
+inline void store(double* p, v4 a) { _mm256_storeu_pd(p, a); }
+inline v4 vmin(v4 a, v4 b) { return _mm256_min_pd(a, b); }
+inline v4 vmax(v4 a, v4 b) { return _mm256_max_pd(a, b); }
+inline v4 vabs(v4 a) { return _mm256_andnot_pd(_mm256_set1_pd(-0.0), a); }
+/// mask ? a : b (mask lanes all ones or all zeros).
+inline v4 sel(v4 mask, v4 a, v4 b) { return _mm256_blendv_pd(b, a, mask); }
+inline v4 lt(v4 a, v4 b) { return _mm256_cmp_pd(a, b, _CMP_LT_OQ); }
+inline v4 le(v4 a, v4 b) { return _mm256_cmp_pd(a, b, _CMP_LE_OQ); }
+inline v4 gt(v4 a, v4 b) { return _mm256_cmp_pd(a, b, _CMP_GT_OQ); }
+inline v4 ge(v4 a, v4 b) { return _mm256_cmp_pd(a, b, _CMP_GE_OQ); }
+inline v4 eq(v4 a, v4 b) { return _mm256_cmp_pd(a, b, _CMP_EQ_OQ); }
+inline v4 vand(v4 a, v4 b) { return _mm256_and_pd(a, b); }
+inline v4 vor(v4 a, v4 b) { return _mm256_or_pd(a, b); }
+inline v4 vandnot(v4 a, v4 b) { return _mm256_andnot_pd(a, b); }  // ~a & b
+inline int bits(v4 mask) { return _mm256_movemask_pd(mask); }
+inline v4 signbit_set(v4 a) {  // all-ones where the sign bit of a is set (-0.0 included)
+  return _mm256_castsi256_pd(_mm256_srai_epi32(_mm256_shuffle_epi32(_mm256_castpd_si256(a), 0xF5), 31));
+}
+
+/// Lane masks for 0..4 active lanes (maskload / maskstore read only the sign bit).
+alignas(32) constexpr long long kLaneMask[5][4] = {{0, 0, 0, 0}, {-1, 0, 0, 0}, {-1, -1, 0, 0}, {-1, -1, -1, 0}, {-1, -1, -1, -1}};
+inline __m256i lane_mask(int c) { return _mm256_load_si256(reinterpret_cast<const __m256i*>(kLaneMask[c])); }
+
+/// Loads c <= 4 lanes from p (masked: nothing is read past p + c), the other lanes 0.
+inline v4 load_n(const double* p, int c) {
+  if (c == kW) return load(p);
+  return _mm256_maskload_pd(p, lane_mask(c));
+}
+/// Stores the first c lanes of a to p.
+inline void store_n(double* p, v4 a, int c) {
+  if (c == kW) {
+    store(p, a);
+    return;
+  }
+  _mm256_maskstore_pd(p, lane_mask(c), a);
+}
+
+/// Natural logarithm of positive normal doubles (fdlibm e_log.c, Sun Microsystems 1993: x = 2^k (1 + f),
+/// sqrt(2)/2 < 1 + f < sqrt(2), log(1 + f) = f - s (f - R) with s = f/(2 + f) and R a minimax polynomial
+/// in s^2; error < 1 ulp). No special cases: the callers pass r^2 > 0.
+inline v4 vlog(v4 x) {
+  constexpr double ln2_hi = 6.93147180369123816490e-01, ln2_lo = 1.90821492927058770002e-10;
+  constexpr double Lg1 = 6.666666666666735130e-01, Lg2 = 3.999999999940941908e-01, Lg3 = 2.857142874366239149e-01,
+                   Lg4 = 2.222219843214978396e-01, Lg5 = 1.818357216161805012e-01, Lg6 = 1.531383769920937332e-01,
+                   Lg7 = 1.479819860511658591e-01;
+  const __m256i xi = _mm256_castpd_si256(x);
+  // mantissa with the exponent of 1.0: m in [1, 2)
+  const __m256i mant = _mm256_or_si256(_mm256_and_si256(xi, _mm256_set1_epi64x(0x000FFFFFFFFFFFFFLL)),
+                                       _mm256_set1_epi64x(0x3FF0000000000000LL));
+  v4 m = _mm256_castsi256_pd(mant);
+  // biased exponent as a double: OR it into the mantissa of 2^52 and subtract 2^52
+  const __m256i ebits = _mm256_srli_epi64(xi, 52);
+  const v4 two52 = set1(4503599627370496.0);
+  v4 e = _mm256_castsi256_pd(_mm256_or_si256(ebits, _mm256_castpd_si256(two52))) - two52 - set1(1023.0);
+  const v4 big = gt(m, set1(1.41421356237309504880));
+  m = sel(big, m * set1(0.5), m);
+  e = sel(big, e + set1(1.0), e);
+  const v4 f = m - set1(1.0);
+  const v4 s = f / (set1(2.0) + f);
+  const v4 z = s * s, w = z * z;
+  const v4 t1 = w * (set1(Lg2) + w * (set1(Lg4) + w * set1(Lg6)));
+  const v4 t2 = z * (set1(Lg1) + w * (set1(Lg3) + w * (set1(Lg5) + w * set1(Lg7))));
+  const v4 R = t2 + t1;
+  const v4 hfsq = set1(0.5) * f * f;
+  return e * set1(ln2_hi) - ((hfsq - (s * (hfsq + R) + e * set1(ln2_lo))) - f);
+}
+
+/// log(r^2) with log(0) := 0 (the scalar log_sq convention).
+inline v4 vlog_sq(v4 r2) {
+  const v4 pos = gt(r2, set1(0.0));
+  return vand(pos, vlog(sel(pos, r2, set1(1.0))));
+}
+
+/// atan(x) for 0 <= x <= 1 (Cephes atan.c, Moshier 1989, as atan_unit in green2d.cpp).
+inline v4 vatan_unit(v4 x) {
+  constexpr double P0 = -8.750608600031904122785E-1, P1 = -1.615753718733365076637E1, P2 = -7.500855792314704667340E1,
+                   P3 = -1.228866684490136173410E2, P4 = -6.485021904942025371773E1;
+  constexpr double Q0 = 2.485846490142306297962E1, Q1 = 1.650270098316988542046E2, Q2 = 4.328810604912902668951E2,
+                   Q3 = 4.853903996359136964868E2, Q4 = 1.945506571482613964425E2;
+  constexpr double kTanPi8 = 0.41421356237309504880, kMoreBits = 6.123233995736765886130E-17;
+  const v4 red = gt(x, set1(kTanPi8));
+  const v4 y0 = vand(red, set1(0.25 * kPi));
+  const v4 extra = vand(red, set1(0.5 * kMoreBits));
+  x = sel(red, (x - set1(1.0)) / (x + set1(1.0)), x);
+  const v4 z = x * x;
+  const v4 p = (((set1(P0) * z + set1(P1)) * z + set1(P2)) * z + set1(P3)) * z + set1(P4);
+  const v4 q = ((((z + set1(Q0)) * z + set1(Q1)) * z + set1(Q2)) * z + set1(Q3)) * z + set1(Q4);
+  return y0 + (x + (x * z * p / q + extra));
+}
+
+/// atan2(y, x) (as atan2_cephes in green2d.cpp); (0, 0) gives 0 or +-pi by the signs, like libm.
+inline v4 vatan2(v4 y, v4 x) {
+  const v4 ay = vabs(y), ax = vabs(x);
+  const v4 swap = gt(ay, ax);
+  const v4 num = sel(swap, ax, ay), den = sel(swap, ay, ax);
+  const v4 zero = eq(den, set1(0.0));
+  const v4 t = vatan_unit(sel(zero, set1(0.0), num / sel(zero, set1(1.0), den)));
+  v4 a = sel(swap, set1(0.5 * kPi) - t, t);
+  a = sel(signbit_set(x), set1(kPi) - a, a);
+  return sel(signbit_set(y), set1(0.0) - a, a);
+}
+
+}  // namespace
+
+int wave_nodes(const KernelPolyline& poly, const KernelWave& wave, double y, double z, double fld_re, double fld_im,
+               const double* half_log_r3, const double* arg_mZ, KernelNodes out, int* rest) {
+  const int m = poly.m;
+  const v4 K = set1(wave.K), logK = set1(wave.log_K);
+  const v4 vy = set1(y), vz = set1(z), zero = set1(0.0);
+  const v4 fr = set1(fld_re), fi_plus = set1(fld_im);
+  int nrest = 0;
+  for (int k = 0; k < m; k += kW) {
+    const int c = m - k < kW ? m - k : kW;
+    const v4 dy = vy - load_n(poly.qy + k, c);
+    const v4 dz3 = vmin(zero, vz + load_n(poly.qz + k, c));
+    const v4 V = zero - K * dz3, X = K * vabs(dy);
+    const v4 pos = ge(dy, zero);
+    // e^{-Z} = (field factor) (source factor), the minus-side factors being the conjugates
+    const v4 fi = sel(pos, fi_plus, zero - fi_plus);
+    const v4 spr = load_n(wave.src_re + k, c), spi_plus = load_n(wave.src_im + k, c);
+    const v4 si = sel(pos, spi_plus, zero - spi_plus);
+    const v4 Er = fr * spr - fi * si, Ei = fr * si + fi * spr;
+    const v4 lr = logK + load_n(half_log_r3 + k, c), li = load_n(arg_mZ + k, c);  // log(-Z), |Z| = K r3
+    store_n(out.E_re + k, Er, c);
+    store_n(out.E_im + k, Ei, c);
+    store_n(out.ZL_re + k, V * lr + X * li, c);  // (V - iX) log(-Z)
+    store_n(out.ZL_im + k, V * li - X * lr, c);
+    // Series region of choose_method for -Z = (-V, X) in the second quadrant (Re <= 0): |Z| <= 6, or
+    // |Z| <= 10 with arg >= 120 deg, or |Z| < 40 with arg >= 150 deg; Z = 0 is left to the caller.
+    const v4 r = _mm256_sqrt_pd(V * V + X * X);
+    const v4 series = vor(le(r, set1(6.0)),
+                          vor(vand(le(r, set1(10.0)), ge(V, set1(0.5) * r)), vand(lt(r, set1(40.0)), ge(V, set1(0.866) * r))));
+    const v4 ok = vandnot(vand(eq(V, zero), eq(X, zero)), series);
+    const int okb = bits(ok);
+    for (int l = 0; l < c; ++l) {
+      if (!(okb & (1 << l))) rest[nrest++] = k + l;
+    }
+    if ((okb & ((1 << c) - 1)) == 0) continue;
+    // Degree from the largest |Z| among the series lanes (kSeries.steps, as ein_series).
+    double rl[kW];
+    store(rl, vand(ok, r));
+    double rmax = 0.0;
+    for (int l = 0; l < c; ++l) rmax = rl[l] > rmax ? rl[l] : rmax;
+    int bucket = static_cast<int>(4.0 * rmax);
+    if (bucket < 4.0 * rmax) ++bucket;  // ceil
+    if (bucket > kBuckets - 1) bucket = kBuckets - 1;
+    const int J = kSeries.steps[bucket];
+    // Ein(zz), zz = -Z = (-V, X), by four interleaved Horner chains in w = zz^4 (as ein_series).
+    const v4 zr = zero - V, zi = X;
+    const v4 z2r = zr * zr - zi * zi, z2i = set1(2.0) * zr * zi;
+    const v4 wr = z2r * z2r - z2i * z2i, wi = set1(2.0) * z2r * z2i;
+    const double* cf = kSeries.c;
+    const int top = 4 * (J - 1) + 1;
+    v4 s0r = set1(cf[top]), s1r = set1(cf[top + 1]), s2r = set1(cf[top + 2]), s3r = set1(cf[top + 3]);
+    v4 s0i = zero, s1i = zero, s2i = zero, s3i = zero;
+    for (int j = J - 2; j >= 0; --j) {
+      const int q = 4 * j + 1;
+      v4 tr = s0r * wr - s0i * wi + set1(cf[q]);
+      s0i = s0r * wi + s0i * wr;
+      s0r = tr;
+      tr = s1r * wr - s1i * wi + set1(cf[q + 1]);
+      s1i = s1r * wi + s1i * wr;
+      s1r = tr;
+      tr = s2r * wr - s2i * wi + set1(cf[q + 2]);
+      s2i = s2r * wi + s2i * wr;
+      s2r = tr;
+      tr = s3r * wr - s3i * wi + set1(cf[q + 3]);
+      s3i = s3r * wi + s3i * wr;
+      s3r = tr;
+    }
+    v4 qr = s2r + (zr * s3r - zi * s3i), qi = s2i + (zr * s3i + zi * s3r);
+    v4 tr = s1r + (zr * qr - zi * qi), ti = s1i + (zr * qi + zi * qr);
+    qr = s0r + (zr * tr - zi * ti);
+    qi = s0i + (zr * ti + zi * tr);
+    const v4 er = zr * qr - zi * qi - set1(kEulerGamma), ei = zr * qi + zi * qr;  // Ein - gamma
+    // H = e^{-Z} (Ein - gamma) + (1 - e^{-Z}) log(-Z)   (A&S 5.1.11)
+    const v4 one = set1(1.0);
+    const v4 Hr = Er * er - Ei * ei + (one - Er) * lr + Ei * li;
+    const v4 Hi = Er * ei + Ei * er + (one - Er) * li - Ei * lr;
+    store_n(out.H_re + k, Hr, c);
+    store_n(out.H_im + k, Hi, c);
+  }
+  return nrest;
+}
+
+int wave_panels(const KernelPolyline& poly, const KernelWave& wave, double y, const KernelNodes& nodes, const double* sg,
+                const double* dg, double* g_re, double* g_im, double* d_re, double* d_im, int* crossing) {
+  const int n = poly.m - 1;
+  const double K = wave.K;
+  const v4 vy = set1(y), zero = set1(0.0), inv_K = set1(1.0 / K), c_len = set1(wave.c_len);
+  const v4 two_pi = set1(2.0 * kPi), two_K = set1(2.0 * K), two_pi_K = set1(2.0 * kPi * K);
+  int ncross = 0;
+  for (int j = 0; j < n; j += kW) {
+    const int c = n - j < kW ? n - j : kW;
+    const v4 da = vy - load_n(poly.qy + j, c), db = vy - load_n(poly.qy + j + 1, c);
+    const v4 cross = vor(vand(gt(da, zero), lt(db, zero)), vand(lt(da, zero), gt(db, zero)));
+    const int cb = bits(cross);
+    for (int l = 0; l < c; ++l) {
+      if (cb & (1 << l)) crossing[ncross++] = j + l;
+    }
+    const v4 sx = sel(lt(da + db, zero), set1(-1.0), set1(1.0));
+    const v4 ty = load_n(poly.ty + j, c), tz = load_n(poly.tz + j, c);
+    // 1/c = conj(c)/K^2 with c = dZ/ds = K(-t_z + i s_x t_y)
+    const v4 cr = (zero - tz) * inv_K, ci = (zero - sx * ty) * inv_K;
+    const v4 hr = load_n(nodes.H_re + j + 1, c) - load_n(nodes.H_re + j, c);
+    const v4 hi = load_n(nodes.H_im + j + 1, c) - load_n(nodes.H_im + j, c);
+    const v4 ur = load_n(nodes.ZL_re + j + 1, c) - load_n(nodes.ZL_re + j, c) - hr;
+    const v4 ui = load_n(nodes.ZL_im + j + 1, c) - load_n(nodes.ZL_im + j, c) - hi;
+    const v4 er = load_n(nodes.E_re + j + 1, c) - load_n(nodes.E_re + j, c);
+    const v4 ei = load_n(nodes.E_im + j + 1, c) - load_n(nodes.E_im + j, c);
+    const v4 dr = er * cr - ei * ci, di = er * ci + ei * cr;  // dE / c
+    const v4 L = load_n(poly.L + j, c);
+    store_n(g_re + j, load_n(sg + j, c) + (set1(-2.0) * (ur * cr - ui * ci) + L * c_len - two_pi * di), c);
+    store_n(g_im + j, two_pi * dr, c);
+    const v4 pr = hr * cr - hi * ci, pi = hr * ci + hi * cr;  // dH / c
+    const v4 nyy = sx * load_n(poly.ny + j, c), nz = load_n(poly.nz + j, c);
+    store_n(d_re + j, load_n(dg + j, c) + (two_K * (nz * pr + nyy * pi) + two_pi_K * (nyy * dr - nz * di)), c);
+    store_n(d_im + j, two_pi_K * (nyy * di + nz * dr), c);
+  }
+  return ncross;
+}
+
+void geometry_row(const KernelPolyline& poly, double y, double z, int self_panel, double* half_log_r3, double* arg_mZ, double* sg,
+                  double* dg, double* scratch) {
+  const int m = poly.m;
+  double* lr1 = scratch;
+  double* phi1 = scratch + m;
+  double* phi3 = scratch + 2 * m;
+  const v4 vy = set1(y), vz = set1(z), zero = set1(0.0), half_pi = set1(0.5 * kPi);
+  for (int k = 0; k < m; k += kW) {
+    const int c = m - k < kW ? m - k : kW;
+    const v4 qy = load_n(poly.qy + k, c), qz = load_n(poly.qz + k, c);
+    const v4 dy = vy - qy, dz1 = vz - qz, dz3 = vmin(zero, vz + qz);
+    const v4 dy2 = dy * dy;
+    store_n(lr1 + k, vlog_sq(dy2 + dz1 * dz1), c);
+    store_n(half_log_r3 + k, set1(0.5) * vlog_sq(dy2 + dz3 * dz3), c);
+    store_n(phi1 + k, vatan2(zero - dz1, zero - dy), c);  // polar angle of q - p
+    const v4 a = vatan2(vabs(dy), dz3);                    // arg(-Z) in [pi/2, pi]
+    store_n(arg_mZ + k, a, c);
+    store_n(phi3 + k, sel(le(dy, zero), a - half_pi, set1(3.0) * half_pi - a), c);
+  }
+  const int n = m - 1;
+  const v4 pi = set1(kPi), two_pi = set1(2.0 * kPi), two = set1(2.0), half = set1(0.5);
+  for (int j = 0; j < n; j += kW) {
+    const int c = n - j < kW ? n - j : kW;
+    const v4 idx = _mm256_set_pd(j + 3, j + 2, j + 1, j);
+    const v4 self = eq(idx, set1(static_cast<double>(self_panel)));
+    v4 dphi = load_n(phi1 + j + 1, c) - load_n(phi1 + j, c);
+    dphi = sel(gt(dphi, pi), dphi - two_pi, dphi);
+    dphi = sel(lt(dphi, zero - pi), dphi + two_pi, dphi);
+    const v4 ay = load_n(poly.qy + j, c), az = load_n(poly.qz + j, c);
+    const v4 ty = load_n(poly.ty + j, c), tz = load_n(poly.tz + j, c);
+    const v4 ny = load_n(poly.ny + j, c), nz = load_n(poly.nz + j, c), L = load_n(poly.L + j, c);
+    // log r1 over the panel (log_segment in green2d.cpp); on the self panel w = 0 and theta = 0
+    const v4 py = vy - ay, pz1 = vz - az;
+    const v4 u1 = py * ty + pz1 * tz;
+    const v4 w1 = vandnot(self, py * ny + pz1 * nz);
+    const v4 th1 = vandnot(self, vabs(dphi));
+    const v4 s1 = half * ((L - u1) * load_n(lr1 + j + 1, c) + u1 * load_n(lr1 + j, c)) - L + vabs(w1) * th1;
+    const v4 d1 = sel(gt(w1, zero), zero - th1, vand(lt(w1, zero), th1));
+    // log r3 over the mirror image (a', t', n') = ((ay, -az), (ty, -tz), (ny, -nz))
+    const v4 pz3 = vz + az;
+    const v4 u3 = py * ty - pz3 * tz;
+    const v4 w3 = py * ny - pz3 * nz;
+    const v4 th3 = vabs(load_n(phi3 + j + 1, c) - load_n(phi3 + j, c));
+    const v4 s3 = half * ((L - u3) * (two * load_n(half_log_r3 + j + 1, c)) + u3 * (two * load_n(half_log_r3 + j, c))) - L +
+                  vabs(w3) * th3;
+    const v4 d3 = sel(gt(w3, zero), zero - th3, vand(lt(w3, zero), th3));
+    store_n(sg + j, s1 + s3, c);
+    store_n(dg + j, d1 + d3, c);
+  }
+}
+
+void normal_matrix(int m, int n, const double* Ar, const double* Ai, double* Gr, double* Gi) {
+  for (int i = 0; i < n * n; ++i) Gr[i] = Gi[i] = 0.0;
+  // Register tiles of 4 rows k x 4 columns j of G (lower block triangle), accumulated over all rows of A:
+  // per row, two loads of a(k0..k0+3) and eight broadcasts of a(j0..j0+3) feed sixteen multiply-adds.
+  for (int j0 = 0; j0 < n; j0 += kW) {
+    const int cj = n - j0 < kW ? n - j0 : kW;
+    for (int k0 = j0; k0 < n; k0 += kW) {
+      const int ck = n - k0 < kW ? n - k0 : kW;
+      // columns past the end (partial last tile) repeat the last column; their sums are not stored
+      const int j1 = j0 + (cj > 1 ? 1 : 0), j2 = j0 + (cj > 2 ? 2 : cj - 1), j3 = j0 + (cj > 3 ? 3 : cj - 1);
+      v4 s0r = set1(0.0), s0i = s0r, s1r = s0r, s1i = s0r, s2r = s0r, s2i = s0r, s3r = s0r, s3i = s0r;
+      for (int i = 0; i < m; ++i) {
+        const double* rr = Ar + static_cast<long>(i) * n;
+        const double* ri = Ai + static_cast<long>(i) * n;
+        const v4 ar = load_n(rr + k0, ck), ai = load_n(ri + k0, ck);
+        // conj(a_k) a_j = (ar_k ar_j + ai_k ai_j) + i (ar_k ai_j - ai_k ar_j)
+        v4 xr = set1(rr[j0]), xi = set1(ri[j0]);
+        s0r = s0r + (ar * xr + ai * xi);
+        s0i = s0i + (ar * xi - ai * xr);
+        xr = set1(rr[j1]);
+        xi = set1(ri[j1]);
+        s1r = s1r + (ar * xr + ai * xi);
+        s1i = s1i + (ar * xi - ai * xr);
+        xr = set1(rr[j2]);
+        xi = set1(ri[j2]);
+        s2r = s2r + (ar * xr + ai * xi);
+        s2i = s2i + (ar * xi - ai * xr);
+        xr = set1(rr[j3]);
+        xi = set1(ri[j3]);
+        s3r = s3r + (ar * xr + ai * xi);
+        s3i = s3i + (ar * xi - ai * xr);
+      }
+      const v4 sr[kW] = {s0r, s1r, s2r, s3r}, si[kW] = {s0i, s1i, s2i, s3i};
+      for (int q = 0; q < cj; ++q) {
+        const int j = j0 + q;
+        // only k >= j of the diagonal tile (the scalar kernel leaves the upper triangle zero)
+        const int k_first = k0 > j ? k0 : j;
+        double tr[kW], ti[kW];
+        store(tr, sr[q]);
+        store(ti, si[q]);
+        for (int k = k_first; k < k0 + ck; ++k) {
+          Gr[j * n + k] = tr[k - k0];
+          Gi[j * n + k] = ti[k - k0];
+        }
+      }
+    }
+  }
+}
+
+void times(int m, int n, int r, int n_real, const double* Sr, const double* Si, const double* Vr, const double* Vi, double* Br,
+           double* Bi) {
+  for (int i = 0; i < m; ++i) {
+    const double *sr = Sr + static_cast<long>(i) * n, *si = Si + static_cast<long>(i) * n;
+    for (int c = 0; c < r; ++c) {
+      const double *vr = Vr + static_cast<long>(c) * n, *vi = Vi + static_cast<long>(c) * n;
+      v4 accr = set1(0.0), acci = set1(0.0);
+      for (int j = 0; j < n; j += kW) {
+        const int w = n - j < kW ? n - j : kW;
+        const v4 a = load_n(sr + j, w), b = load_n(si + j, w), u = load_n(vr + j, w);
+        if (c < n_real) {
+          accr = accr + a * u;
+          acci = acci + b * u;
+        } else {
+          const v4 v = load_n(vi + j, w);
+          accr = accr + (a * u - b * v);
+          acci = acci + (a * v + b * u);
+        }
+      }
+      double tr[kW], ti[kW];
+      store(tr, accr);
+      store(ti, acci);
+      Br[static_cast<long>(c) * m + i] = (tr[0] + tr[1]) + (tr[2] + tr[3]);
+      Bi[static_cast<long>(c) * m + i] = (ti[0] + ti[1]) + (ti[2] + ti[3]);
+    }
+  }
+}
+
+void cholesky_solve(int n, int r, const double* Lr, const double* Li, const double* inv_diag, double* Xr, double* Xi) {
+  for (int c = 0; c < r; ++c) {
+    double* xr = Xr + static_cast<long>(c) * n;
+    double* xi = Xi + static_cast<long>(c) * n;
+    for (int k = 0; k < n; ++k) {  // L y = x: x_i -= L_ik y_k for i > k
+      const double yr = xr[k] * inv_diag[k], yi = xi[k] * inv_diag[k];
+      xr[k] = yr;
+      xi[k] = yi;
+      const double* lr = Lr + static_cast<long>(k) * n;
+      const double* li = Li + static_cast<long>(k) * n;
+      const v4 vyr = set1(yr), vyi = set1(yi);
+      for (int i = k + 1; i < n; i += kW) {
+        const int w = n - i < kW ? n - i : kW;
+        const v4 a = load_n(lr + i, w), b = load_n(li + i, w);
+        store_n(xr + i, load_n(xr + i, w) - (a * vyr - b * vyi), w);
+        store_n(xi + i, load_n(xi + i, w) - (a * vyi + b * vyr), w);
+      }
+    }
+    for (int i = n - 1; i >= 0; --i) {  // L^H x = y: x_i = (y_i - sum_{k>i} conj(L_ki) x_k) / L_ii
+      const double* lr = Lr + static_cast<long>(i) * n;
+      const double* li = Li + static_cast<long>(i) * n;
+      v4 ar = set1(0.0), ai = set1(0.0);
+      for (int k = i + 1; k < n; k += kW) {
+        const int w = n - k < kW ? n - k : kW;
+        const v4 a = load_n(lr + k, w), b = load_n(li + k, w), u = load_n(xr + k, w), v = load_n(xi + k, w);
+        ar = ar + (a * u + b * v);
+        ai = ai + (a * v - b * u);
+      }
+      double tr[kW], ti[kW];
+      store(tr, ar);
+      store(ti, ai);
+      xr[i] = (xr[i] - ((tr[0] + tr[1]) + (tr[2] + tr[3]))) * inv_diag[i];
+      xi[i] = (xi[i] - ((ti[0] + ti[1]) + (ti[2] + ti[3]))) * inv_diag[i];
+    }
+  }
+}
+
+void adjoint_times(int m, int n, int r, const double* Ar, const double* Ai, const double* Br, const double* Bi, double* Xr,
+                   double* Xi) {
+  for (int i = 0; i < m; ++i) {
+    const double *ar = Ar + i * n, *ai = Ai + i * n;
+    for (int c = 0; c < r; ++c) {
+      const v4 br = set1(Br[c * m + i]), bi = set1(Bi[c * m + i]);
+      double* xr = Xr + c * n;
+      double* xi = Xi + c * n;
+      for (int k = 0; k < n; k += kW) {
+        const int w = n - k < kW ? n - k : kW;
+        const v4 a = load_n(ar + k, w), b = load_n(ai + k, w);
+        store_n(xr + k, load_n(xr + k, w) + (a * br + b * bi), w);
+        store_n(xi + k, load_n(xi + k, w) + (a * bi - b * br), w);
+      }
+    }
+  }
+}
+
+void cholesky_update(int n, int j, double* Gr, double* Gi) {
+  const double* cr = Gr + j * n;
+  const double* ci = Gi + j * n;
+  for (int k = j + 1; k < n; ++k) {
+    const v4 fr = set1(cr[k]), fi = set1(ci[k]);
+    double* kr = Gr + k * n;
+    double* ki = Gi + k * n;
+    for (int i = k; i < n; i += kW) {
+      const int c = n - i < kW ? n - i : kW;
+      const v4 lr = load_n(cr + i, c), li = load_n(ci + i, c);
+      store_n(kr + i, load_n(kr + i, c) - (lr * fr + li * fi), c);
+      store_n(ki + i, load_n(ki + i, c) - (li * fr - lr * fi), c);
+    }
+  }
+}
+
+}  // namespace avx2
+}  // namespace detail
+}  // namespace driftstrip
