@@ -58,28 +58,38 @@ struct Sr108Case {
 
 double omega_of(double r) { return std::sqrt(9.81 * 2 * M_PI / (r * 175.0)); }
 
-/// Issue "motions": SR108, 24 stations, 31 wave lengths, 5 headings, one speed, one core,
-/// slicing and set-up included.
+/// Issue "motions": SR108, 24 stations, 31 wave lengths, 5 headings, one speed, one core.
+/// stage 0: slicing and set-up only (make_problem + SeakeepingSolver); 1: + the section solves on the
+/// frequency grid (precompute); 2: the whole solve (+ strip integration and equations of motion for the
+/// 155 conditions). The split is the difference of the medians. Second argument: panels per station.
 void BM_Sr108_24st_31wl_5head_1speed(benchmark::State& state) {
   static const Sr108Case c;
   app::ProblemOptions po;
   po.lpp_m = 175;
+  po.panels = static_cast<int>(state.range(1));
+  const int stage = static_cast<int>(state.range(0));
   const double U = 0.275 * std::sqrt(9.81 * 175);
   for (auto _ : state) {
     SeakeepingSolver s(app::make_problem(c.mesh, 9.5, 0.0, c.mass, po));
+    if (stage == 0) {
+      benchmark::DoNotOptimize(s.section_solves());
+      continue;
+    }
     std::vector<double> we;
     for (double chi : {180.0, 150.0, 120.0, 90.0, 60.0})
       for (int i = 0; i < 31; ++i)
         we.push_back(make_wave_condition(omega_of(0.3 + 0.09 * i), U, chi * M_PI / 180, 9.81).omega_e_rad_s);
     s.precompute(we, 1);
-    double sum = 0;
-    for (double chi : {180.0, 150.0, 120.0, 90.0, 60.0})
-      for (int i = 0; i < 31; ++i) sum += std::abs(s.solve(U, chi, omega_of(0.3 + 0.09 * i)).motion_travel(1));
-    benchmark::DoNotOptimize(sum);
+    if (stage == 2) {
+      double sum = 0;
+      for (double chi : {180.0, 150.0, 120.0, 90.0, 60.0})
+        for (int i = 0; i < 31; ++i) sum += std::abs(s.solve(U, chi, omega_of(0.3 + 0.09 * i)).motion_travel(1));
+      benchmark::DoNotOptimize(sum);
+    }
     state.counters["section_solves"] = s.section_solves();
   }
 }
-BENCHMARK(BM_Sr108_24st_31wl_5head_1speed)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Sr108_24st_31wl_5head_1speed)->ArgsProduct({{0, 1, 2}, {40, 60}})->Unit(benchmark::kMillisecond);
 
 /// Issue "drift end to end": the whole example (3 drift angles x 2 headings x 2 speeds x 28 wave
 /// lengths) on one core, without the output files.

@@ -95,7 +95,7 @@ class TaylorTable {
         offset_.push_back(static_cast<int>(coef_.size()));
         const cd z0 = centre(iv, ix);
         if (std::abs(z0) < 4.5) continue;  // never used: |z| <= 6 is the power series
-        const cd f0 = exp_e1_continued_fraction(z0);
+        const cd f0 = centre_value(z0);
         const double rho = std::sqrt(0.5), floor = 1e-17 * std::abs(f0);
         const cd inv_z0 = recip(z0);
         cd a = f0, pw = 1.0;  // pw = z0^-n
@@ -138,6 +138,18 @@ class TaylorTable {
     return {er + (d.real() * orr - d.imag() * oi), ei + (d.real() * oi + d.imag() * orr)};
   }
 
+  /// e^z E1(z) at a centre by the method that is accurate there (the region split before the table): the
+  /// power series in the wedges around the negative real axis where the continued fraction converges
+  /// slowly (|z| <= 10 and arg >= 120 deg, |z| < 40 and arg >= 150 deg; cancellation <= e^{|z|(1 + cos arg)}),
+  /// the continued fraction elsewhere. Both agree with mpmath to 4e-14 there (e1_reference_mpmath.inc).
+  static cd centre_value(cd z) {
+    const double r = std::abs(z);
+    if ((r <= 10.0 && z.real() <= -0.5 * r) || (r < 40.0 && z.real() <= -0.866 * r)) {
+      return std::exp(z) * (-kEulerGamma - std::log(z) + ein_series(z));
+    }
+    return exp_e1_continued_fraction(z);
+  }
+
  private:
   static cd centre(int iv, int ix) { return {-(iv + 0.5), ix + 0.5}; }
   std::vector<int> offset_;
@@ -161,11 +173,13 @@ cd e1_upper(cd z, bool scaled) {
       const cd e1 = -kEulerGamma - std::log(z) + ein_series(z);
       return scaled ? std::exp(z) * e1 : e1;
     }
+    case Method::kTaylorTable: {
+      // Unscaled E1 keeps the direct methods: near the cut its imaginary part -pi is e^{|z|} times the
+      // imaginary part of e^z E1, which the table carries only to its absolute accuracy.
+      if (scaled) return taylor_table().eval(z);
+      return std::exp(-z) * TaylorTable::centre_value(z);
+    }
     case Method::kContinuedFraction: {
-      if (z.real() <= 0.0 && r > 6.0 && r < 40.0) {
-        const cd s = taylor_table().eval(z);
-        return scaled ? s : std::exp(-z) * s;
-      }
       const cd s = r > 1e100 ? 1.0 / z : exp_e1_continued_fraction(z);
       return scaled ? s : std::exp(-z) * s;
     }
@@ -191,6 +205,10 @@ cd e1_dispatch(cd z, bool scaled) {
 }
 
 }  // namespace
+
+namespace detail {
+std::complex<double> exp_e1_taylor(std::complex<double> z) { return taylor_table().eval(z); }
+}  // namespace detail
 
 std::complex<double> expint_e1(std::complex<double> z) { return e1_dispatch(z, false); }
 

@@ -9,6 +9,9 @@
 //   * continued fraction, Abramowitz & Stegun 5.1.22, in its even (J-fraction) contraction
 //     e^z E1(z) = 1/(z+1- 1/(z+3- 4/(z+5- 9/(z+7- ...)))), evaluated by the modified Lentz method
 //     to full double precision, elsewhere;
+//   * Taylor expansions of e^z E1(z) about the centres of unit cells (coefficients from F' = F - 1/z,
+//     built once per process) for 6 < |z| < 40 in the left half plane, where the series needs up to 168
+//     terms and the continued fraction converges slowly near the negative real axis;
 //   * asymptotic series e^z E1(z) ~ sum_{n>=0} (-1)^n n!/z^{n+1} (A&S 5.1.51) for |z| >= 40 near the
 //     negative real axis, with the exponentially small Stokes term -i pi e^z erfc(Im z/sqrt(2|z|)).
 //

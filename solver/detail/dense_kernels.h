@@ -125,6 +125,12 @@ inline void normal_matrix(const SplitRows& A, std::vector<double>& Gr, std::vect
 /// @param[in]     isa       resolved instruction set of the trailing update.
 /// @throws std::runtime_error if G is not numerically positive definite.
 inline void cholesky_in_place(int n, double* Gr, double* Gi, double* inv_diag, KernelIsa isa = KernelIsa::kScalar) {
+#ifdef DRIFTSTRIP_HAVE_AVX2_KERNELS
+  if (isa == KernelIsa::kAvx2) {
+    if (!avx2::cholesky(n, Gr, Gi, inv_diag)) throw std::runtime_error("section_bem: normal matrix not positive definite");
+    return;
+  }
+#endif
   for (int j = 0; j < n; ++j) {
     double* cr = Gr + static_cast<std::size_t>(j) * n;
     double* ci = Gi + static_cast<std::size_t>(j) * n;
@@ -139,14 +145,7 @@ inline void cholesky_in_place(int n, double* Gr, double* Gi, double* inv_diag, K
       cr[i] *= inv;
       ci[i] *= inv;
     }
-#ifdef DRIFTSTRIP_HAVE_AVX2_KERNELS
-    if (isa == KernelIsa::kAvx2) {
-      avx2::cholesky_update(n, j, Gr, Gi);
-      continue;
-    }
-#else
     (void)isa;
-#endif
     for (int k = j + 1; k < n; ++k) {  // G(i, k) -= L(i, j) conj(L(k, j)), i >= k
       const double fr = cr[k], fi = ci[k];
       double* kr = Gr + static_cast<std::size_t>(k) * n;

@@ -13,30 +13,31 @@
 namespace driftstrip {
 std::complex<double> exp_e1(std::complex<double> z);  // complex_expint.h
 namespace detail {
+/// e^z E1(z) from the Taylor table (complex_expint.cpp) for Method::kTaylorTable arguments only
+/// (Re z <= 0, Im z >= 0, 6 < |z| < 40): the direct entry for the panel loop, without exp_e1's dispatch.
+std::complex<double> exp_e1_taylor(std::complex<double> z);
 
 
-/// Which of the three expansions evaluates E1 at a point of the closed upper half plane.
-enum class Method { kSeries, kContinuedFraction, kAsymptotic };
+/// Which expansion evaluates E1 at a point of the closed upper half plane.
+enum class Method { kSeries, kTaylorTable, kContinuedFraction, kAsymptotic };
 
 /// Region split for Im z >= 0. The thresholds come from a scan of the truncation and round-off error
 /// against mpmath (tools/e1_region_scan.py): the power series loses about e^{|z|(1 - cos(pi - arg z))}
-/// to cancellation, so it is kept to the left half plane for larger |z|; the continued fraction needs many
-/// iterations near the negative real axis, where the series is exact instead.
+/// to cancellation, so it is kept to the left half plane for larger |z|; in the left half plane beyond
+/// |z| = 6 the Taylor table of e^z E1 (complex_expint.cpp) is cheaper than both the long series (up to 168
+/// terms near the negative real axis) and the continued fraction (slow near that axis).
 /// @param[in] x   Re z.
 /// @param[in] r2  |z|^2 (squared, so that the hot path needs no hypot).
 /// @return the method to use.
 inline Method choose_method(double x, double r2) {
   if (r2 <= 4.0) return Method::kSeries;               // |z| <= 2: cancellation <= e^2/(2 E1(2)) eps
-  if (r2 <= 16.0 && x <= 0.0) return Method::kSeries;  // |z| <= 4, arg z >= 90 deg
+  if (r2 <= 36.0 && x <= 0.0) return Method::kSeries;  // |z| <= 6, arg z >= 90 deg
+  if (r2 < 1600.0 && x <= 0.0) return Method::kTaylorTable;  // 6 < |z| < 40, arg z >= 90 deg
   const double r = std::sqrt(r2);
   if (r <= 4.0 && x <= 0.5 * r) return Method::kSeries;           // arg z >= 60 deg
-  if (r <= 6.0 && x <= 0.0) return Method::kSeries;               // arg z >= 90 deg
-  if (r <= 10.0 && x <= -0.5 * r) return Method::kSeries;         // arg z >= 120 deg
-  if (r < 40.0 && x <= -0.866 * r) return Method::kSeries;        // arg z >= 150 deg
   if (r >= 40.0 && x <= -0.9848 * r) return Method::kAsymptotic;  // arg z >= 170 deg
   return Method::kContinuedFraction;
 }
-
 
 /// Power series of the entire function Ein(z) = sum_{n>=1} (-1)^{n+1} z^n/(n n!) (A&S 5.1.11), by Horner's
 /// rule split into four interleaved chains, Ein = z (Q0(w) + z Q1(w) + z^2 Q2(w) + z^3 Q3(w)), w = z^4,
@@ -98,6 +99,7 @@ inline std::complex<double> exp_e1_plus_log(std::complex<double> z, std::complex
     // Written out: std::complex operator* carries a NaN-recovery branch that is not needed here.
     return {er * e.real() - ei * e.imag() + (1.0 - er) * lr + ei * li, er * e.imag() + ei * e.real() + (1.0 - er) * li - ei * lr};
   }
+  if (r2 < 1600.0 && z.real() <= 0.0 && z.imag() >= 0.0) return exp_e1_taylor(z) + log_z;  // kTaylorTable
   return exp_e1(z) + log_z;
 }
 

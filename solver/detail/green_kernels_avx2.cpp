@@ -96,17 +96,20 @@ inline v4 vlog_sq(v4 r2) {
   return vand(pos, vlog(sel(pos, r2, set1(1.0))));
 }
 
-/// atan(x) for 0 <= x <= 1 (Cephes atan.c, Moshier 1989, as atan_unit in green2d.cpp).
-inline v4 vatan_unit(v4 x) {
+/// atan(num/den) for 0 <= num <= den, den > 0 (Cephes atan.c, Moshier 1989, as atan_unit in green2d.cpp:
+/// x > tan(pi/8) is reduced by atan(x) = pi/4 + atan((x-1)/(x+1)), then atan(x) = x + x z P(z)/Q(z),
+/// z = x^2). The reduced argument (x-1)/(x+1) = (num-den)/(num+den) is formed from num and den directly,
+/// so that one division serves both branches.
+inline v4 vatan_ratio(v4 num, v4 den) {
   constexpr double P0 = -8.750608600031904122785E-1, P1 = -1.615753718733365076637E1, P2 = -7.500855792314704667340E1,
                    P3 = -1.228866684490136173410E2, P4 = -6.485021904942025371773E1;
   constexpr double Q0 = 2.485846490142306297962E1, Q1 = 1.650270098316988542046E2, Q2 = 4.328810604912902668951E2,
                    Q3 = 4.853903996359136964868E2, Q4 = 1.945506571482613964425E2;
   constexpr double kTanPi8 = 0.41421356237309504880, kMoreBits = 6.123233995736765886130E-17;
-  const v4 red = gt(x, set1(kTanPi8));
+  const v4 red = gt(num, set1(kTanPi8) * den);
   const v4 y0 = vand(red, set1(0.25 * kPi));
   const v4 extra = vand(red, set1(0.5 * kMoreBits));
-  x = sel(red, (x - set1(1.0)) / (x + set1(1.0)), x);
+  const v4 x = sel(red, num - den, num) / sel(red, num + den, den);
   const v4 z = x * x;
   const v4 p = (((set1(P0) * z + set1(P1)) * z + set1(P2)) * z + set1(P3)) * z + set1(P4);
   const v4 q = ((((z + set1(Q0)) * z + set1(Q1)) * z + set1(Q2)) * z + set1(Q3)) * z + set1(Q4);
@@ -119,7 +122,7 @@ inline v4 vatan2(v4 y, v4 x) {
   const v4 swap = gt(ay, ax);
   const v4 num = sel(swap, ax, ay), den = sel(swap, ay, ax);
   const v4 zero = eq(den, set1(0.0));
-  const v4 t = vatan_unit(sel(zero, set1(0.0), num / sel(zero, set1(1.0), den)));
+  const v4 t = vandnot(zero, vatan_ratio(num, sel(zero, set1(1.0), den)));
   v4 a = sel(swap, set1(0.5 * kPi) - t, t);
   a = sel(signbit_set(x), set1(kPi) - a, a);
   return sel(signbit_set(y), set1(0.0) - a, a);
@@ -150,11 +153,11 @@ int wave_nodes(const KernelPolyline& poly, const KernelWave& wave, double y, dou
     store_n(out.E_im + k, Ei, c);
     store_n(out.ZL_re + k, V * lr + X * li, c);  // (V - iX) log(-Z)
     store_n(out.ZL_im + k, V * li - X * lr, c);
-    // Series region of choose_method for -Z = (-V, X) in the second quadrant (Re <= 0): |Z| <= 6, or
-    // |Z| <= 10 with arg >= 120 deg, or |Z| < 40 with arg >= 150 deg; Z = 0 is left to the caller.
-    const v4 r = _mm256_sqrt_pd(V * V + X * X);
-    const v4 series = vor(le(r, set1(6.0)),
-                          vor(vand(le(r, set1(10.0)), ge(V, set1(0.5) * r)), vand(lt(r, set1(40.0)), ge(V, set1(0.866) * r))));
+    // Series region of choose_method for -Z = (-V, X) in the second quadrant (Re <= 0): |Z| <= 6; Z = 0 is
+    // left to the caller, as are the Taylor-table and larger arguments.
+    const v4 r2 = V * V + X * X;
+    const v4 series = le(r2, set1(36.0));
+    const v4 r = _mm256_sqrt_pd(r2);
     const v4 ok = vandnot(vand(eq(V, zero), eq(X, zero)), series);
     const int okb = bits(ok);
     for (int l = 0; l < c; ++l) {
@@ -297,7 +300,6 @@ void geometry_row(const KernelPolyline& poly, double y, double z, int self_panel
 }
 
 void normal_matrix(int m, int n, const double* Ar, const double* Ai, double* Gr, double* Gi) {
-  for (int i = 0; i < n * n; ++i) Gr[i] = Gi[i] = 0.0;
   // Register tiles of 4 rows k x 4 columns j of G (lower block triangle), accumulated over all rows of A:
   // per row, two loads of a(k0..k0+3) and eight broadcasts of a(j0..j0+3) feed sixteen multiply-adds.
   for (int j0 = 0; j0 < n; j0 += kW) {
@@ -374,15 +376,16 @@ void times(int m, int n, int r, int n_real, const double* Sr, const double* Si, 
 }
 
 void cholesky_solve(int n, int r, const double* Lr, const double* Li, const double* inv_diag, double* Xr, double* Xi) {
-  for (int c = 0; c < r; ++c) {
-    double* xr = Xr + static_cast<long>(c) * n;
-    double* xi = Xi + static_cast<long>(c) * n;
-    for (int k = 0; k < n; ++k) {  // L y = x: x_i -= L_ik y_k for i > k
+  // Columns of L (forward) and rows of L^H (backward) are loaded once for all r right-hand sides.
+  for (int k = 0; k < n; ++k) {  // L y = x: x_i -= L_ik y_k for i > k
+    const double* lr = Lr + static_cast<long>(k) * n;
+    const double* li = Li + static_cast<long>(k) * n;
+    for (int c = 0; c < r; ++c) {
+      double* xr = Xr + static_cast<long>(c) * n;
+      double* xi = Xi + static_cast<long>(c) * n;
       const double yr = xr[k] * inv_diag[k], yi = xi[k] * inv_diag[k];
       xr[k] = yr;
       xi[k] = yi;
-      const double* lr = Lr + static_cast<long>(k) * n;
-      const double* li = Li + static_cast<long>(k) * n;
       const v4 vyr = set1(yr), vyi = set1(yi);
       for (int i = k + 1; i < n; i += kW) {
         const int w = n - i < kW ? n - i : kW;
@@ -391,9 +394,13 @@ void cholesky_solve(int n, int r, const double* Lr, const double* Li, const doub
         store_n(xi + i, load_n(xi + i, w) - (a * vyi + b * vyr), w);
       }
     }
-    for (int i = n - 1; i >= 0; --i) {  // L^H x = y: x_i = (y_i - sum_{k>i} conj(L_ki) x_k) / L_ii
-      const double* lr = Lr + static_cast<long>(i) * n;
-      const double* li = Li + static_cast<long>(i) * n;
+  }
+  for (int i = n - 1; i >= 0; --i) {  // L^H x = y: x_i = (y_i - sum_{k>i} conj(L_ki) x_k) / L_ii
+    const double* lr = Lr + static_cast<long>(i) * n;
+    const double* li = Li + static_cast<long>(i) * n;
+    for (int c = 0; c < r; ++c) {
+      double* xr = Xr + static_cast<long>(c) * n;
+      double* xi = Xi + static_cast<long>(c) * n;
       v4 ar = set1(0.0), ai = set1(0.0);
       for (int k = i + 1; k < n; k += kW) {
         const int w = n - k < kW ? n - k : kW;
@@ -428,20 +435,58 @@ void adjoint_times(int m, int n, int r, const double* Ar, const double* Ai, cons
   }
 }
 
-void cholesky_update(int n, int j, double* Gr, double* Gi) {
-  const double* cr = Gr + j * n;
-  const double* ci = Gi + j * n;
-  for (int k = j + 1; k < n; ++k) {
-    const v4 fr = set1(cr[k]), fi = set1(ci[k]);
-    double* kr = Gr + k * n;
-    double* ki = Gi + k * n;
-    for (int i = k; i < n; i += kW) {
-      const int c = n - i < kW ? n - i : kW;
-      const v4 lr = load_n(cr + i, c), li = load_n(ci + i, c);
-      store_n(kr + i, load_n(kr + i, c) - (lr * fr + li * fi), c);
-      store_n(ki + i, load_n(ki + i, c) - (li * fr - lr * fi), c);
+namespace {
+/// Scales column j below the diagonal by 1/L_jj after taking the square root of the pivot.
+/// @return false if the pivot is not positive.
+inline bool factor_column(int n, int j, double* Gr, double* Gi, double* inv_diag) {
+  double* cr = Gr + static_cast<long>(j) * n;
+  double* ci = Gi + static_cast<long>(j) * n;
+  const double d = cr[j];
+  if (!(d > 0.0)) return false;
+  const double ljj = __builtin_sqrt(d);
+  const double inv = 1.0 / ljj;
+  inv_diag[j] = inv;
+  cr[j] = ljj;
+  ci[j] = 0.0;
+  for (int i = j + 1; i < n; ++i) {
+    cr[i] *= inv;
+    ci[i] *= inv;
+  }
+  return true;
+}
+}  // namespace
+
+bool cholesky(int n, double* Gr, double* Gi, double* inv_diag) {
+  // Right-looking Cholesky (Golub & Van Loan Alg. 4.2.2) two columns at a time: column j is factored and
+  // applied to column j + 1, column j + 1 is factored, then both update the trailing columns in one pass
+  // (a rank-2 update: half the loads and stores of two rank-1 passes).
+  int j = 0;
+  for (; j + 1 < n; j += 2) {
+    if (!factor_column(n, j, Gr, Gi, inv_diag)) return false;
+    const double *c0r = Gr + static_cast<long>(j) * n, *c0i = Gi + static_cast<long>(j) * n;
+    double *c1r = Gr + static_cast<long>(j + 1) * n, *c1i = Gi + static_cast<long>(j + 1) * n;
+    {
+      const double fr = c0r[j + 1], fi = c0i[j + 1];
+      for (int i = j + 1; i < n; ++i) {
+        c1r[i] -= c0r[i] * fr + c0i[i] * fi;
+        c1i[i] -= c0i[i] * fr - c0r[i] * fi;
+      }
+    }
+    if (!factor_column(n, j + 1, Gr, Gi, inv_diag)) return false;
+    for (int k = j + 2; k < n; ++k) {
+      const v4 f0r = set1(c0r[k]), f0i = set1(c0i[k]), f1r = set1(c1r[k]), f1i = set1(c1i[k]);
+      double* kr = Gr + static_cast<long>(k) * n;
+      double* ki = Gi + static_cast<long>(k) * n;
+      for (int i = k; i < n; i += kW) {
+        const int c = n - i < kW ? n - i : kW;
+        const v4 l0r = load_n(c0r + i, c), l0i = load_n(c0i + i, c), l1r = load_n(c1r + i, c), l1i = load_n(c1i + i, c);
+        store_n(kr + i, load_n(kr + i, c) - ((l0r * f0r + l0i * f0i) + (l1r * f1r + l1i * f1i)), c);
+        store_n(ki + i, load_n(ki + i, c) - ((l0i * f0r - l0r * f0i) + (l1i * f1r - l1r * f1i)), c);
+      }
     }
   }
+  if (j < n && !factor_column(n, j, Gr, Gi, inv_diag)) return false;
+  return true;
 }
 
 }  // namespace avx2

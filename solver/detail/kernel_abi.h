@@ -69,7 +69,8 @@ int wave_panels(const KernelPolyline& poly, const KernelWave& wave, double y, co
 void geometry_row(const KernelPolyline& poly, double y, double z, int self_panel, double* half_log_r3, double* arg_mZ, double* sg,
                   double* dg, double* scratch);
 
-/// Lower triangle of G = A^H A (see dense_kernels.h normal_matrix), A m x n row-major split (row stride n).
+/// Lower triangle of G = A^H A (see dense_kernels.h normal_matrix), A m x n row-major split (row stride n);
+/// G must be zero on entry (only the lower triangle is written).
 void normal_matrix(int m, int n, const double* Ar, const double* Ai, double* Gr, double* Gi);
 /// X = A^H B, A m x n row-major split, B m x r column-major split (column stride m), X n x r (stride n), X zeroed.
 void adjoint_times(int m, int n, int r, const double* Ar, const double* Ai, const double* Br, const double* Bi, double* Xr,
@@ -80,9 +81,9 @@ void times(int m, int n, int r, int n_real, const double* Sr, const double* Si, 
            double* Bi);
 /// Solves L L^H x = b for r columns in place (see dense_kernels.h cholesky_solve).
 void cholesky_solve(int n, int r, const double* Lr, const double* Li, const double* inv_diag, double* Xr, double* Xi);
-/// Trailing update of the right-looking Cholesky step j (see cholesky_in_place): for k > j, column k rows
-/// i >= k: G(i, k) -= L(i, j) conj(L(k, j)).
-void cholesky_update(int n, int j, double* Gr, double* Gi);
+/// In-place Cholesky factorisation G = L L^H of the lower triangle (see dense_kernels.h cholesky_in_place).
+/// @return false if G is not numerically positive definite.
+bool cholesky(int n, double* Gr, double* Gi, double* inv_diag);
 
 }  // namespace avx2
 }  // namespace detail
