@@ -132,6 +132,16 @@ inline double atan2_cephes(double y, double x) {
   return std::signbit(y) ? -a : a;
 }
 
+/// wave_node(V, 0) for the point where a panel crosses the vertical through the field point (X = 0):
+/// e^{-Z} = e^{-V} and log(-Z) = log V + i pi (upper side) without the complex exp/log calls; the same
+/// bits as wave_node(V, 0.0) (cos 0 = 1, sin 0 = 0, hypot(V, 0) = V, atan2(+0, -V) = pi exactly).
+/// @param[in] V  >= 0.
+/// @return the node values.
+inline WaveNode wave_node_on_axis(double V) {
+  if (V == 0.0) return make_wave_node(0.0, 0.0, cd(1.0, 0.0), cd(0.0));
+  return make_wave_node(V, 0.0, cd(std::exp(-V), 0.0), cd(std::log(V), kPi));
+}
+
 }  // namespace
 
 namespace detail {
@@ -373,7 +383,7 @@ static void wave_row_avx2(const PolylineFrames& pf, const PolylineWave& w, const
     const double da = y - f.a.x(), db = y - pf.nodes[j + 1].x();
     const double s_star = da / f.t.x();
     const double V = std::max(0.0, -K * (z + f.a.y() + s_star * f.t.y()));
-    const WaveNode mid = wave_node(V, 0.0);
+    const WaveNode mid = wave_node_on_axis(V);
     regular_piece(node_at(j), mid, f.t, f.n, da > 0.0 ? 1.0 : -1.0, s_star, K, w.c_len, acc);
     regular_piece(mid, node_at(j + 1), f.t, f.n, db > 0.0 ? 1.0 : -1.0, f.L - s_star, K, w.c_len, acc);
     g_re[j] = acc.g.real();
@@ -428,7 +438,7 @@ void wave_row(const PolylineFrames& pf, const PolylineWave& w, const Eigen::Vect
     if ((da > 0.0 && db < 0.0) || (da < 0.0 && db > 0.0)) {
       const double s_star = da / f.t.x();  // xi(s*) = y
       const double V = std::max(0.0, -K * (z + f.a.y() + s_star * f.t.y()));
-      const WaveNode mid = wave_node(V, 0.0);
+      const WaveNode mid = wave_node_on_axis(V);
       regular_piece(nodes[j], mid, f.t, f.n, da > 0.0 ? 1.0 : -1.0, s_star, K, w.c_len, acc);
       regular_piece(mid, nodes[j + 1], f.t, f.n, db > 0.0 ? 1.0 : -1.0, f.L - s_star, K, w.c_len, acc);
     } else {
