@@ -11,18 +11,23 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cstdint>
+#include <string>
+
 using namespace driftstrip;
 
 namespace {
 SectionGeometry geometry(int kind, int n) { return kind == 0 ? bench::semicircle(n) : bench::trapezoid(n); }
 const char* kName[] = {"semicircle", "trapezoid"};
+/// The geometry's name and the instruction set the panel kernels run with on this CPU.
+std::string label(std::int64_t kind) { return std::string(kName[kind]) + " " + isa_name(resolve_isa(KernelIsa::kAutomatic)); }
 
 void BM_solve_section(benchmark::State& st) {
   const SectionGeometry g = geometry(static_cast<int>(st.range(0)), static_cast<int>(st.range(1)));
   BemOptions o;
   const double omega = std::sqrt(o.g_m_s2);  // K = 1
   for (auto _ : st) benchmark::DoNotOptimize(solve_section(g, omega, o));
-  st.SetLabel(kName[st.range(0)]);
+  st.SetLabel(label(st.range(0)));
 }
 
 /// The assembly of one solve_section call on its own: panels from the contour, then geometry_row and
@@ -74,7 +79,7 @@ void BM_assembly_geometry(benchmark::State& st) {
     a.geometry();
     benchmark::DoNotOptimize(a.sg.data());
   }
-  st.SetLabel(kName[st.range(0)]);
+  st.SetLabel(label(st.range(0)));
 }
 
 void BM_assembly_wave(benchmark::State& st) {
@@ -85,7 +90,7 @@ void BM_assembly_wave(benchmark::State& st) {
     a.wave(1.0, A, S);
     benchmark::DoNotOptimize(A.re.data());
   }
-  st.SetLabel(kName[st.range(0)]);
+  st.SetLabel(label(st.range(0)));
 }
 
 /// The least-squares solve of one call: B = S V (3 real + 2 complex columns), A^H A, A^H B, Cholesky, solves.
@@ -112,7 +117,7 @@ void BM_linear_solve(benchmark::State& st) {
     detail::cholesky_solve(a.N, Gr.data(), Gi.data(), inv.data(), X, a.f.isa);
     benchmark::DoNotOptimize(X.re.data());
   }
-  st.SetLabel(kName[st.range(0)]);
+  st.SetLabel(label(st.range(0)));
 }
 
 /// 40 frequencies omega* = 0.05 .. 2.0 (K R = 0.0025 .. 4, lid M = 4 .. 10): SectionSolver (geometry cached,
@@ -132,7 +137,7 @@ void sweep(benchmark::State& st, bool cached) {
   }
   st.counters["s_per_freq"] =
       benchmark::Counter(40.0, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
-  st.SetLabel(kName[st.range(0)]);
+  st.SetLabel(label(st.range(0)));
 }
 void BM_sweep40_cached(benchmark::State& st) { sweep(st, true); }
 void BM_sweep40_uncached(benchmark::State& st) { sweep(st, false); }

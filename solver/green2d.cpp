@@ -142,6 +142,25 @@ inline WaveNode wave_node_on_axis(double V) {
   return make_wave_node(V, 0.0, cd(std::exp(-V), 0.0), cd(std::log(V), kPi));
 }
 
+/// Regular part over a panel that crosses the vertical through the field point p (s_x = sign(y - xi)
+/// changes sign at xi(s*) = y): the two pieces either side of s*, joined by the node on the axis.
+/// @param[in]     f       the panel.
+/// @param[in]     b_y     abscissa of the panel's end node.
+/// @param[in]     p       field point.
+/// @param[in]     A, B    node values at the panel's start and end.
+/// @param[in]     K       wave number.
+/// @param[in]     c_len   2 (1 + log K).
+/// @param[in,out] acc     accumulated integrals.
+inline void crossing_panel(const detail::PolylineFrames::Frame& f, double b_y, const Eigen::Vector2d& p, const WaveNode& A,
+                           const WaveNode& B, double K, double c_len, PanelIntegral& acc) {
+  const double da = p.x() - f.a.x(), db = p.x() - b_y;
+  const double s_star = da / f.t.x();  // xi(s*) = y
+  const double V = std::max(0.0, -K * (p.y() + f.a.y() + s_star * f.t.y()));
+  const WaveNode mid = wave_node_on_axis(V);
+  regular_piece(A, mid, f.t, f.n, da > 0.0 ? 1.0 : -1.0, s_star, K, c_len, acc);
+  regular_piece(mid, B, f.t, f.n, db > 0.0 ? 1.0 : -1.0, f.L - s_star, K, c_len, acc);
+}
+
 }  // namespace
 
 namespace detail {
@@ -247,19 +266,12 @@ PolylineWave make_wave(const PolylineFrames& f, double K) {
   w.log_K = std::log(K);
   w.c_len = 2.0 * (1.0 + std::log(K));
   const std::size_t m = f.nodes.size();
-  w.src_plus.resize(m);
-  w.src_minus.resize(m);
-  for (std::size_t k = 0; k < m; ++k) {
-    const double e = std::exp(K * f.nodes[k].y());
-    const double c = std::cos(K * f.nodes[k].x()), s = std::sin(K * f.nodes[k].x());
-    w.src_plus[k] = cd(e * c, -e * s);
-    w.src_minus[k] = cd(e * c, e * s);
-  }
   w.src_re.resize(m);
   w.src_im.resize(m);
   for (std::size_t k = 0; k < m; ++k) {
-    w.src_re[k] = w.src_plus[k].real();
-    w.src_im[k] = w.src_plus[k].imag();
+    const double e = std::exp(K * f.nodes[k].y());
+    w.src_re[k] = e * std::cos(K * f.nodes[k].x());
+    w.src_im[k] = -e * std::sin(K * f.nodes[k].x());
   }
   return w;
 }
@@ -380,12 +392,7 @@ static void wave_row_avx2(const PolylineFrames& pf, const PolylineWave& w, const
     PanelIntegral acc;
     acc.g = sg[j];
     acc.dg_dn = dg[j];
-    const double da = y - f.a.x(), db = y - pf.nodes[j + 1].x();
-    const double s_star = da / f.t.x();
-    const double V = std::max(0.0, -K * (z + f.a.y() + s_star * f.t.y()));
-    const WaveNode mid = wave_node_on_axis(V);
-    regular_piece(node_at(j), mid, f.t, f.n, da > 0.0 ? 1.0 : -1.0, s_star, K, w.c_len, acc);
-    regular_piece(mid, node_at(j + 1), f.t, f.n, db > 0.0 ? 1.0 : -1.0, f.L - s_star, K, w.c_len, acc);
+    crossing_panel(f, pf.nodes[j + 1].x(), p, node_at(j), node_at(j + 1), K, w.c_len, acc);
     g_re[j] = acc.g.real();
     g_im[j] = acc.g.imag();
     d_re[j] = acc.dg_dn.real();
@@ -423,7 +430,7 @@ void wave_row(const PolylineFrames& pf, const PolylineWave& w, const Eigen::Vect
     const double dz3 = std::min(0.0, z + q.y());
     const double V = -K * dz3, X = K * std::abs(dy);
     const cd& f = dy >= 0.0 ? fld_plus : fld_minus;
-    const cd& sq = dy >= 0.0 ? w.src_plus[k] : w.src_minus[k];
+    const cd sq(w.src_re[k], dy >= 0.0 ? w.src_im[k] : -w.src_im[k]);
     const cd exp_mZ(f.real() * sq.real() - f.imag() * sq.imag(), f.real() * sq.imag() + f.imag() * sq.real());
     const cd log_mZ(w.log_K + half_log_r3[k], arg_mZ[k]);  // |Z| = K r3
     nodes[k] = make_wave_node(V, X, exp_mZ, log_mZ);
@@ -436,11 +443,7 @@ void wave_row(const PolylineFrames& pf, const PolylineWave& w, const Eigen::Vect
     // Regular part, split where the panel crosses the vertical through p (s_x changes sign there).
     const double da = y - f.a.x(), db = y - pf.nodes[j + 1].x();
     if ((da > 0.0 && db < 0.0) || (da < 0.0 && db > 0.0)) {
-      const double s_star = da / f.t.x();  // xi(s*) = y
-      const double V = std::max(0.0, -K * (z + f.a.y() + s_star * f.t.y()));
-      const WaveNode mid = wave_node_on_axis(V);
-      regular_piece(nodes[j], mid, f.t, f.n, da > 0.0 ? 1.0 : -1.0, s_star, K, w.c_len, acc);
-      regular_piece(mid, nodes[j + 1], f.t, f.n, db > 0.0 ? 1.0 : -1.0, f.L - s_star, K, w.c_len, acc);
+      crossing_panel(f, pf.nodes[j + 1].x(), p, nodes[j], nodes[j + 1], K, w.c_len, acc);
     } else {
       const double sx = (da + db) < 0.0 ? -1.0 : 1.0;
       regular_piece(nodes[j], nodes[j + 1], f.t, f.n, sx, f.L, K, w.c_len, acc);

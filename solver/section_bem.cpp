@@ -53,37 +53,6 @@ bool segments_intersect(const Vector2d& a, const Vector2d& b, const Vector2d& c,
   return on_segment(a, b, c, tol) || on_segment(a, b, d, tol) || on_segment(c, d, a, tol) || on_segment(c, d, b, tol);
 }
 
-/// True if two non-adjacent segments of the closed polygon P (closed_segment) intersect or touch: a sweep
-/// over the segments sorted by their lowest y, testing only pairs whose y ranges overlap (O(n log n) for
-/// the usual contours instead of all n^2/2 pairs; the caller then names the first pair by the full loop).
-/// @param[in] P    polygon points (contour and its closing lid).
-/// @param[in] tol  touching tolerance.
-/// @return whether any such pair exists.
-bool any_non_adjacent_intersection(const std::vector<Vector2d>& P, double tol) {
-  const std::size_t ns = P.size();
-  std::vector<std::size_t> order(ns);
-  std::vector<double> lo(ns), hi(ns);
-  for (std::size_t k = 0; k < ns; ++k) {
-    const Vector2d& a = P[k];
-    const Vector2d& b = P[(k + 1) % ns];
-    lo[k] = std::min(a.x(), b.x()) - tol;
-    hi[k] = std::max(a.x(), b.x()) + tol;
-    order[k] = k;
-  }
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return lo[a] < lo[b]; });
-  for (std::size_t u = 0; u < ns; ++u) {
-    const std::size_t i = order[u];
-    for (std::size_t v = u + 1; v < ns && lo[order[v]] <= hi[i]; ++v) {
-      const std::size_t j = order[v];
-      const std::size_t a = std::min(i, j), b = std::max(i, j);
-      if (b == a + 1 || (a == 0 && b == ns - 1)) continue;  // adjacent (the fold-back test handles those)
-      const Vector2d &p0 = P[a], &p1 = P[(a + 1) % ns], &q0 = P[b], &q1 = P[(b + 1) % ns];
-      if (segments_intersect(p0, p1, q0, q1, tol)) return true;
-    }
-  }
-  return false;
-}
-
 [[noreturn]] void fail(const std::string& msg) { throw std::invalid_argument("validate_section: " + msg); }
 
 std::string pt(const Vector2d& p) {
@@ -97,6 +66,37 @@ std::string pt(const Vector2d& p) {
 /// is the lid from the port waterline point back to the starboard one.
 std::pair<Vector2d, Vector2d> closed_segment(const std::vector<Vector2d>& P, std::size_t i) {
   return {P[i], P[(i + 1) % P.size()]};
+}
+
+/// True if two non-adjacent segments of the closed polygon P (closed_segment) intersect or touch: a sweep
+/// over the segments sorted by their lowest y, testing only pairs whose y ranges overlap (O(n log n) for
+/// the usual contours instead of all n^2/2 pairs; the caller then names the first pair by the full loop).
+/// @param[in] P    polygon points (contour and its closing lid).
+/// @param[in] tol  touching tolerance.
+/// @return whether any such pair exists.
+bool any_non_adjacent_intersection(const std::vector<Vector2d>& P, double tol) {
+  const std::size_t ns = P.size();
+  std::vector<std::size_t> order(ns);
+  std::vector<double> lo(ns), hi(ns);
+  for (std::size_t k = 0; k < ns; ++k) {
+    const auto [a, b] = closed_segment(P, k);
+    lo[k] = std::min(a.x(), b.x()) - tol;
+    hi[k] = std::max(a.x(), b.x()) + tol;
+    order[k] = k;
+  }
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return lo[a] < lo[b]; });
+  for (std::size_t u = 0; u < ns; ++u) {
+    const std::size_t i = order[u];
+    for (std::size_t v = u + 1; v < ns && lo[order[v]] <= hi[i]; ++v) {
+      const std::size_t j = order[v];
+      const std::size_t a = std::min(i, j), b = std::max(i, j);
+      if (b == a + 1 || (a == 0 && b == ns - 1)) continue;  // adjacent (the fold-back test handles those)
+      const auto [p0, p1] = closed_segment(P, a);
+      const auto [q0, q1] = closed_segment(P, b);
+      if (segments_intersect(p0, p1, q0, q1, tol)) return true;
+    }
+  }
+  return false;
 }
 
 // ------------------------------------------------------------------------------------------------------

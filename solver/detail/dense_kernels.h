@@ -122,7 +122,7 @@ inline void normal_matrix(const SplitRows& A, std::vector<double>& Gr, std::vect
 /// @param[in]     n         order.
 /// @param[in,out] Gr, Gi    lower triangle of G on input, L on output.
 /// @param[out]    inv_diag  1 / L_jj.
-/// @param[in]     isa       resolved instruction set of the trailing update.
+/// @param[in]     isa       resolved instruction set (kAvx2: two columns per step, green_kernels_avx2.cpp).
 /// @throws std::runtime_error if G is not numerically positive definite.
 inline void cholesky_in_place(int n, double* Gr, double* Gi, double* inv_diag, KernelIsa isa = KernelIsa::kScalar) {
 #ifdef DRIFTSTRIP_HAVE_AVX2_KERNELS
@@ -130,6 +130,8 @@ inline void cholesky_in_place(int n, double* Gr, double* Gi, double* inv_diag, K
     if (!avx2::cholesky(n, Gr, Gi, inv_diag)) throw std::runtime_error("section_bem: normal matrix not positive definite");
     return;
   }
+#else
+  (void)isa;
 #endif
   for (int j = 0; j < n; ++j) {
     double* cr = Gr + static_cast<std::size_t>(j) * n;
@@ -145,7 +147,6 @@ inline void cholesky_in_place(int n, double* Gr, double* Gi, double* inv_diag, K
       cr[i] *= inv;
       ci[i] *= inv;
     }
-    (void)isa;
     for (int k = j + 1; k < n; ++k) {  // G(i, k) -= L(i, j) conj(L(k, j)), i >= k
       const double fr = cr[k], fi = ci[k];
       double* kr = Gr + static_cast<std::size_t>(k) * n;

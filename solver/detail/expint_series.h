@@ -31,8 +31,8 @@ enum class Method { kSeries, kTaylorTable, kContinuedFraction, kAsymptotic };
 /// @return the method to use.
 inline Method choose_method(double x, double r2) {
   if (r2 <= 4.0) return Method::kSeries;               // |z| <= 2: cancellation <= e^2/(2 E1(2)) eps
-  if (r2 <= 36.0 && x <= 0.0) return Method::kSeries;  // |z| <= 6, arg z >= 90 deg
-  if (r2 < 1600.0 && x <= 0.0) return Method::kTaylorTable;  // 6 < |z| < 40, arg z >= 90 deg
+  if (r2 <= kSeriesLeftR2 && x <= 0.0) return Method::kSeries;  // |z| <= 6, arg z >= 90 deg
+  if (r2 < kTableR2 && x <= 0.0) return Method::kTaylorTable;    // 6 < |z| < 40, arg z >= 90 deg
   const double r = std::sqrt(r2);
   if (r <= 4.0 && x <= 0.5 * r) return Method::kSeries;           // arg z >= 60 deg
   if (r >= 40.0 && x <= -0.9848 * r) return Method::kAsymptotic;  // arg z >= 170 deg
@@ -91,7 +91,8 @@ inline std::complex<double> ein_series(std::complex<double> z) {
 /// @return e^z E1(z) + ln z.
 inline std::complex<double> exp_e1_plus_log(std::complex<double> z, std::complex<double> exp_z, std::complex<double> log_z) {
   const double r2 = std::norm(z);
-  if (r2 < 1e300 && choose_method(z.real(), r2) == Method::kSeries) {
+  const Method method = r2 < 1e300 ? choose_method(z.real(), r2) : Method::kContinuedFraction;
+  if (method == Method::kSeries) {
     // E1 = -gamma - ln z + Ein  =>  e^z E1 + ln z = e^z (Ein - gamma) + (1 - e^z) ln z   (A&S 5.1.11)
     const std::complex<double> e = ein_series(z) - kEulerGamma;
     const double er = exp_z.real(), ei = exp_z.imag();
@@ -99,7 +100,7 @@ inline std::complex<double> exp_e1_plus_log(std::complex<double> z, std::complex
     // Written out: std::complex operator* carries a NaN-recovery branch that is not needed here.
     return {er * e.real() - ei * e.imag() + (1.0 - er) * lr + ei * li, er * e.imag() + ei * e.real() + (1.0 - er) * li - ei * lr};
   }
-  if (r2 < 1600.0 && z.real() <= 0.0 && z.imag() >= 0.0) return exp_e1_taylor(z) + log_z;  // kTaylorTable
+  if (method == Method::kTaylorTable && z.imag() >= 0.0) return exp_e1_taylor(z) + log_z;  // upper half plane only
   return exp_e1(z) + log_z;
 }
 

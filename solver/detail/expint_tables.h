@@ -9,6 +9,11 @@ namespace detail {
 
 inline constexpr double kEulerGamma = 0.57721566490153286060651209008240243;
 
+/// Left half plane region split of choose_method (expint_series.h), shared with the vector kernels:
+/// power series for |z|^2 <= kSeriesLeftR2, Taylor table of e^z E1 for kSeriesLeftR2 < |z|^2 < kTableR2.
+inline constexpr double kSeriesLeftR2 = 36.0;  // |z| <= 6
+inline constexpr double kTableR2 = 1600.0;     // |z| < 40
+
 /// Tables for the power series of Ein: coefficients c_n = (-1)^{n+1}/(n n!) (A&S 5.1.11) and, per bucket
 /// of |z| of width 1/4, the number of Horner steps per chain J such that the omitted terms
 /// |z|^n/(n n!), n > 4J, are below 1e-17 min(|z|, 1) (relative to |Ein| ~ |z| for small |z|).

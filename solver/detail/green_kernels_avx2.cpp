@@ -156,7 +156,7 @@ int wave_nodes(const KernelPolyline& poly, const KernelWave& wave, double y, dou
     // Series region of choose_method for -Z = (-V, X) in the second quadrant (Re <= 0): |Z| <= 6; Z = 0 is
     // left to the caller, as are the Taylor-table and larger arguments.
     const v4 r2 = V * V + X * X;
-    const v4 series = le(r2, set1(36.0));
+    const v4 series = le(r2, set1(kSeriesLeftR2));
     const v4 r = _mm256_sqrt_pd(r2);
     const v4 ok = vandnot(vand(eq(V, zero), eq(X, zero)), series);
     const int okb = bits(ok);

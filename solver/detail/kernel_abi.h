@@ -19,7 +19,7 @@ struct KernelPolyline {
   const double *ty = nullptr, *tz = nullptr, *ny = nullptr, *nz = nullptr, *L = nullptr;
 };
 
-/// Per-frequency source factors e^{K zeta} (cos K xi - i sin K xi) of each node (PolylineWave::src_plus).
+/// Per-frequency source factors e^{K zeta} (cos K xi - i sin K xi) of each node (PolylineWave::src_re, src_im).
 struct KernelWave {
   double K = 0.0, log_K = 0.0, c_len = 0.0;
   const double *src_re = nullptr, *src_im = nullptr;

@@ -54,8 +54,9 @@ PolylineFrames make_frames(const std::vector<Eigen::Vector2d>& nodes, const std:
 struct PolylineWave {
   double K = 0.0, log_K = 0.0;
   double c_len = 0.0;  ///< 2 (1 + log K)
-  std::vector<std::complex<double>> src_plus, src_minus;
-  std::vector<double> src_re, src_im;  ///< src_plus as structure-of-arrays
+  /// e^{K zeta} (cos K xi - i sin K xi) per node, real and imaginary parts (the factor for y > xi; its
+  /// conjugate serves y < xi).
+  std::vector<double> src_re, src_im;
   /// @return the kernel view.
   KernelWave kernel() const { return {K, log_K, c_len, src_re.data(), src_im.data()}; }
 };
