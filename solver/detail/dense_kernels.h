@@ -21,8 +21,9 @@ namespace detail {
 // Dense kernels (split real/imaginary storage, two-lane SIMD over contiguous elements; no reductions are
 // reordered between the SIMD and the scalar tail paths, so results do not depend on the lane width).
 
-/// Row-major complex matrix stored as separate real and imaginary parts.
-struct SplitRows {
+/// Complex matrix stored as separate real and imaginary parts, rows x cols, zero-initialised by resize.
+/// SplitRows and SplitCols add the row-major and column-major accessors.
+struct SplitStorage {
   int rows = 0, cols = 0;
   std::vector<double> re, im;
   void resize(int r, int c) {
@@ -31,6 +32,10 @@ struct SplitRows {
     re.assign(static_cast<std::size_t>(r) * c, 0.0);
     im.assign(static_cast<std::size_t>(r) * c, 0.0);
   }
+};
+
+/// Row-major complex matrix, split storage: row i at i * cols.
+struct SplitRows : SplitStorage {
   double* row_re(int i) { return re.data() + static_cast<std::size_t>(i) * cols; }
   double* row_im(int i) { return im.data() + static_cast<std::size_t>(i) * cols; }
   const double* row_re(int i) const { return re.data() + static_cast<std::size_t>(i) * cols; }
@@ -44,16 +49,8 @@ struct SplitRows {
   }
 };
 
-/// Column-major n x r complex block (right-hand sides, solutions), split storage: column c at c * n.
-struct SplitCols {
-  int rows = 0, cols = 0;
-  std::vector<double> re, im;
-  void resize(int r, int c) {
-    rows = r;
-    cols = c;
-    re.assign(static_cast<std::size_t>(r) * c, 0.0);
-    im.assign(static_cast<std::size_t>(r) * c, 0.0);
-  }
+/// Column-major n x r complex block (right-hand sides, solutions), split storage: column c at c * rows.
+struct SplitCols : SplitStorage {
   double* col_re(int c) { return re.data() + static_cast<std::size_t>(c) * rows; }
   double* col_im(int c) { return im.data() + static_cast<std::size_t>(c) * rows; }
   const double* col_re(int c) const { return re.data() + static_cast<std::size_t>(c) * rows; }

@@ -313,22 +313,17 @@ void normal_matrix(int m, int n, const double* Ar, const double* Ai, double* Gr,
         const double* rr = Ar + static_cast<long>(i) * n;
         const double* ri = Ai + static_cast<long>(i) * n;
         const v4 ar = load_n(rr + k0, ck), ai = load_n(ri + k0, ck);
-        // conj(a_k) a_j = (ar_k ar_j + ai_k ai_j) + i (ar_k ai_j - ai_k ar_j)
-        v4 xr = set1(rr[j0]), xi = set1(ri[j0]);
-        s0r = s0r + (ar * xr + ai * xi);
-        s0i = s0i + (ar * xi - ai * xr);
-        xr = set1(rr[j1]);
-        xi = set1(ri[j1]);
-        s1r = s1r + (ar * xr + ai * xi);
-        s1i = s1i + (ar * xi - ai * xr);
-        xr = set1(rr[j2]);
-        xi = set1(ri[j2]);
-        s2r = s2r + (ar * xr + ai * xi);
-        s2i = s2i + (ar * xi - ai * xr);
-        xr = set1(rr[j3]);
-        xi = set1(ri[j3]);
-        s3r = s3r + (ar * xr + ai * xi);
-        s3i = s3i + (ar * xi - ai * xr);
+        // conj(a_k) a_j = (ar_k ar_j + ai_k ai_j) + i (ar_k ai_j - ai_k ar_j); the four columns in named
+        // accumulators (an array of them spills to the stack)
+        auto madd = [&](v4& acc_r, v4& acc_i, int j) {
+          const v4 xr = set1(rr[j]), xi = set1(ri[j]);
+          acc_r = acc_r + (ar * xr + ai * xi);
+          acc_i = acc_i + (ar * xi - ai * xr);
+        };
+        madd(s0r, s0i, j0);
+        madd(s1r, s1i, j1);
+        madd(s2r, s2i, j2);
+        madd(s3r, s3i, j3);
       }
       const v4 sr[kW] = {s0r, s1r, s2r, s3r}, si[kW] = {s0i, s1i, s2i, s3i};
       for (int q = 0; q < cj; ++q) {

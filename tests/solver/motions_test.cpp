@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 #include <vector>
 
 namespace driftstrip {
@@ -178,23 +179,31 @@ TEST(EquationsOfMotion, StaticLimitAndPhaseAtResonance) {
   EXPECT_NEAR(std::arg(res.xi(1) / f(1)), -M_PI / 2, 1e-12);
 }
 
-TEST(EquationsOfMotion, RollNaturalPeriodClosedForm) {
-  // T = 2 pi sqrt((m kxx^2 + A44)/(rho g V GM)): G on the waterline-origin vertical (z_G = 0) so
-  // that M24 = 0, A44 given, no sway-roll added-mass coupling. The peak of |roll| for a unit roll
-  // moment with 1e-4 of critical damping (peak at w_n sqrt(1 - 2 zeta^2)) must sit at 2 pi / T.
-  const double rho = 1025, g = 9.81, vol = 2.0, gm = 0.35, kxx = 0.6, a44 = 90.0;
+/// A floating body for the roll tests: mass rho vol with G at (0, 0, zg) and roll radius kxx, B at
+/// z = -0.3, waterplane 4 m^2 with int x^2 dA = 8 m^4 and int y^2 dA = int_y2.
+std::pair<MassProperties, HydrostaticData> roll_test_body(double rho, double g, double vol, double kxx, double zg, double int_y2) {
   MassProperties mp;
   mp.mass_kg = rho * vol;
-  mp.cog_m = Eigen::Vector3d(0, 0, 0);
+  mp.cog_m = Eigen::Vector3d(0, 0, zg);
   mp.inertia_about_cog_kg_m2 = Eigen::Vector3d(mp.mass_kg * kxx * kxx, 5e3, 5e3).asDiagonal();
   HydrostaticData h;
   h.rho_kg_m3 = rho;
   h.g_m_s2 = g;
   h.waterplane_area_m2 = 4.0;
   h.int_x2_dA_m4 = 8.0;
+  h.int_y2_dA_m4 = int_y2;
   h.volume_m3 = vol;
   h.centre_of_buoyancy_m = Eigen::Vector3d(0, 0, -0.3);
-  h.int_y2_dA_m4 = vol * (gm + 0.3);  // BM = gm + 0.3 so that GM = KB + BM - KG = gm
+  return {mp, h};
+}
+
+TEST(EquationsOfMotion, RollNaturalPeriodClosedForm) {
+  // T = 2 pi sqrt((m kxx^2 + A44)/(rho g V GM)): G on the waterline-origin vertical (z_G = 0) so
+  // that M24 = 0, A44 given, no sway-roll added-mass coupling. The peak of |roll| for a unit roll
+  // moment with 1e-4 of critical damping (peak at w_n sqrt(1 - 2 zeta^2)) must sit at 2 pi / T.
+  const double rho = 1025, g = 9.81, vol = 2.0, gm = 0.35, kxx = 0.6, a44 = 90.0;
+  // BM = gm + 0.3 so that GM = KB + BM - KG = gm
+  const auto [mp, h] = roll_test_body(rho, g, vol, kxx, 0.0, vol * (gm + 0.3));
   const Matrix5d mm = rigid_body_mass_matrix(mp), cc = hydrostatic_restoring(h, mp);
   ASSERT_NEAR(cc(2, 2), rho * g * vol * gm, 1e-9);
   Matrix5d aa = Matrix5d::Zero();
@@ -233,18 +242,7 @@ TEST(EquationsOfMotion, RollNaturalPeriodWithOffsetCog) {
   // (sway + roll) oscillation then has w^2 = C44 / (M44 - M24^2/M22) = C44 / (m kxx^2): the same
   // closed form, because the ship rolls about G when sway is free.
   const double rho = 1025, g = 9.81, vol = 2.0, kxx = 0.6, zg = 0.25;
-  MassProperties mp;
-  mp.mass_kg = rho * vol;
-  mp.cog_m = Eigen::Vector3d(0, 0, zg);
-  mp.inertia_about_cog_kg_m2 = Eigen::Vector3d(mp.mass_kg * kxx * kxx, 5e3, 5e3).asDiagonal();
-  HydrostaticData h;
-  h.rho_kg_m3 = rho;
-  h.g_m_s2 = g;
-  h.waterplane_area_m2 = 4.0;
-  h.int_x2_dA_m4 = 8.0;
-  h.int_y2_dA_m4 = 1.6;
-  h.volume_m3 = vol;
-  h.centre_of_buoyancy_m = Eigen::Vector3d(0, 0, -0.3);
+  const auto [mp, h] = roll_test_body(rho, g, vol, kxx, zg, 1.6);
   const Matrix5d mm = rigid_body_mass_matrix(mp), cc = hydrostatic_restoring(h, mp);
   const double gm = 1.6 / vol - 0.3 - zg;
   const double wn = std::sqrt(rho * g * vol * gm / (mp.mass_kg * kxx * kxx));
