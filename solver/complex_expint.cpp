@@ -3,7 +3,9 @@
 #include "solver/complex_expint.h"
 
 #include "solver/detail/expint_series.h"
+#include "solver/detail/kernel_abi.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -89,28 +91,41 @@ class TaylorTable {
  public:
   static constexpr int kCells = 40;  ///< per axis: -Re z and Im z in [0, 40), cells of size 1
   TaylorTable() {
-    offset_.reserve(kCells * kCells + 1);
+    // Coefficients per cell first, then copied into fixed-stride real/imaginary arrays (zero-padded to the
+    // longest cell) that the scalar evaluation and the vector kernel (which gathers by cell) both read.
+    std::vector<std::vector<cd>> cells(kCells * kCells);
     for (int iv = 0; iv < kCells; ++iv) {
       for (int ix = 0; ix < kCells; ++ix) {
-        offset_.push_back(static_cast<int>(coef_.size()));
         const cd z0 = centre(iv, ix);
         if (std::abs(z0) < 4.5) continue;  // never used: |z| <= 6 is the power series
+        std::vector<cd>& coef = cells[iv * kCells + ix];
         const cd f0 = centre_value(z0);
         const double rho = std::sqrt(0.5), floor = 1e-17 * std::abs(f0);
         const cd inv_z0 = recip(z0);
         cd a = f0, pw = 1.0;  // pw = z0^-n
         double rn = 1.0;      // rho^n
-        coef_.push_back(a);
+        coef.push_back(a);
         for (int n = 1, small = 0; n < 60 && small < 2; ++n) {
           pw *= inv_z0;
           rn *= rho;
           a = a / static_cast<double>(n) - ((n - 1) % 2 == 0 ? 1.0 : -1.0) * pw / static_cast<double>(n);
-          coef_.push_back(a);
+          coef.push_back(a);
           small = std::abs(a) * rn < floor ? small + 1 : 0;
         }
+        stride_ = std::max(stride_, static_cast<int>(coef.size()));
       }
     }
-    offset_.push_back(static_cast<int>(coef_.size()));
+    stride_ += stride_ % 2;  // even, so that the vector kernel can take the terms in (even, odd) pairs
+    re_.assign(cells.size() * stride_, 0.0);
+    im_.assign(cells.size() * stride_, 0.0);
+    count_.assign(cells.size(), 0);
+    for (std::size_t c = 0; c < cells.size(); ++c) {
+      count_[c] = static_cast<int>(cells[c].size());
+      for (std::size_t k = 0; k < cells[c].size(); ++k) {
+        re_[c * stride_ + k] = cells[c][k].real();
+        im_[c * stride_ + k] = cells[c][k].imag();
+      }
+    }
   }
   /// @param[in] z  Re z <= 0, Im z >= 0, 6 < |z| < 40.
   /// @return e^z E1(z).
@@ -119,24 +134,26 @@ class TaylorTable {
     const int ix = std::min(kCells - 1, static_cast<int>(z.imag()));
     const int c = iv * kCells + ix;
     const cd d = z - centre(iv, ix);
-    const cd* a = coef_.data() + offset_[c];
-    const int n = offset_[c + 1] - offset_[c];
+    const double* ar = re_.data() + static_cast<std::size_t>(c) * stride_;
+    const double* ai = im_.data() + static_cast<std::size_t>(c) * stride_;
     // Horner in d^2 on the even and odd coefficients (two independent chains)
     const double d2r = d.real() * d.real() - d.imag() * d.imag(), d2i = 2.0 * d.real() * d.imag();
     double er = 0.0, ei = 0.0, orr = 0.0, oi = 0.0;
-    const int top = n - 1;
+    const int top = count_[c] - 1;
     for (int k = (top % 2 == 0 ? top : top - 1); k >= 0; k -= 2) {
-      const double tr = er * d2r - ei * d2i + a[k].real();
-      ei = er * d2i + ei * d2r + a[k].imag();
+      const double tr = er * d2r - ei * d2i + ar[k];
+      ei = er * d2i + ei * d2r + ai[k];
       er = tr;
     }
     for (int k = (top % 2 == 1 ? top : top - 1); k >= 1; k -= 2) {
-      const double tr = orr * d2r - oi * d2i + a[k].real();
-      oi = orr * d2i + oi * d2r + a[k].imag();
+      const double tr = orr * d2r - oi * d2i + ar[k];
+      oi = orr * d2i + oi * d2r + ai[k];
       orr = tr;
     }
     return {er + (d.real() * orr - d.imag() * oi), ei + (d.real() * oi + d.imag() * orr)};
   }
+  /// @return the plain-data view for the vector kernels.
+  detail::KernelTaylorTable view() const { return {re_.data(), im_.data(), stride_, kCells}; }
 
   /// e^z E1(z) at a centre by the method that is accurate there (the region split before the table): the
   /// power series in the wedges around the negative real axis where the continued fraction converges
@@ -152,8 +169,9 @@ class TaylorTable {
 
  private:
   static cd centre(int iv, int ix) { return {-(iv + 0.5), ix + 0.5}; }
-  std::vector<int> offset_;
-  std::vector<cd> coef_;
+  int stride_ = 0;                 ///< coefficients per cell in re_, im_ (the longest cell's count)
+  std::vector<double> re_, im_;    ///< cell c, term k at c * stride_ + k; zero beyond count_[c]
+  std::vector<int> count_;         ///< terms per cell (0 for the cells next to the origin, never used)
 };
 
 const TaylorTable& taylor_table() {
@@ -208,6 +226,7 @@ cd e1_dispatch(cd z, bool scaled) {
 
 namespace detail {
 std::complex<double> exp_e1_taylor(std::complex<double> z) { return taylor_table().eval(z); }
+KernelTaylorTable taylor_table_view() { return taylor_table().view(); }
 }  // namespace detail
 
 std::complex<double> expint_e1(std::complex<double> z) { return e1_dispatch(z, false); }

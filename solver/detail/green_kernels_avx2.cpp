@@ -128,6 +128,90 @@ inline v4 vatan2(v4 y, v4 x) {
   return sel(signbit_set(y), set1(0.0) - a, a);
 }
 
+/// H = e^{-Z} (Ein(-Z) - gamma) + (1 - e^{-Z}) log(-Z) (A&S 5.1.11) by the power series of Ein in four
+/// interleaved Horner chains in w = (-Z)^4, as ein_series in expint_series.h, with the degree of the largest
+/// |Z| among the lanes in `use`.
+/// @param[in]  V, X      -Z = (-V, X).
+/// @param[in]  use       lanes that need the series (for the degree).
+/// @param[in]  Er, Ei    e^{-Z}.
+/// @param[in]  lr, li    log(-Z).
+/// @param[in]  c         valid lanes.
+/// @param[out] Hr, Hi    H.
+inline void series_H(v4 V, v4 X, v4 use, v4 Er, v4 Ei, v4 lr, v4 li, int c, v4& Hr, v4& Hi) {
+  const v4 zero = set1(0.0);
+  double rl[kW];
+  store(rl, vand(use, _mm256_sqrt_pd(V * V + X * X)));
+  double rmax = 0.0;
+  for (int l = 0; l < c; ++l) rmax = rl[l] > rmax ? rl[l] : rmax;
+  int bucket = static_cast<int>(4.0 * rmax);
+  if (bucket < 4.0 * rmax) ++bucket;  // ceil
+  if (bucket > kBuckets - 1) bucket = kBuckets - 1;
+  const int J = kSeries.steps[bucket];
+  const v4 zr = zero - V, zi = X;
+  const v4 z2r = zr * zr - zi * zi, z2i = set1(2.0) * zr * zi;
+  const v4 wr = z2r * z2r - z2i * z2i, wi = set1(2.0) * z2r * z2i;
+  const double* cf = kSeries.c;
+  const int top = 4 * (J - 1) + 1;
+  v4 s0r = set1(cf[top]), s1r = set1(cf[top + 1]), s2r = set1(cf[top + 2]), s3r = set1(cf[top + 3]);
+  v4 s0i = zero, s1i = zero, s2i = zero, s3i = zero;
+  auto step = [&](v4& sr, v4& si, double cq) {
+    const v4 tr = sr * wr - si * wi + set1(cq);
+    si = sr * wi + si * wr;
+    sr = tr;
+  };
+  for (int j = J - 2; j >= 0; --j) {
+    const int q = 4 * j + 1;
+    step(s0r, s0i, cf[q]);
+    step(s1r, s1i, cf[q + 1]);
+    step(s2r, s2i, cf[q + 2]);
+    step(s3r, s3i, cf[q + 3]);
+  }
+  v4 qr = s2r + (zr * s3r - zi * s3i), qi = s2i + (zr * s3i + zi * s3r);
+  const v4 tr = s1r + (zr * qr - zi * qi), ti = s1i + (zr * qi + zi * qr);
+  qr = s0r + (zr * tr - zi * ti);
+  qi = s0i + (zr * ti + zi * tr);
+  const v4 er = zr * qr - zi * qi - set1(kEulerGamma), ei = zr * qi + zi * qr;  // Ein - gamma
+  const v4 one = set1(1.0);
+  Hr = Er * er - Ei * ei + (one - Er) * lr + Ei * li;
+  Hi = Er * ei + Ei * er + (one - Er) * li - Ei * lr;
+}
+
+/// p[idx] for four 32-bit indices (the masked form with a zero source: the plain intrinsic starts from an
+/// undefined register, which GCC 12 reports as maybe-uninitialized).
+inline v4 gather(const double* p, __m128i idx) {
+  return _mm256_mask_i32gather_pd(_mm256_setzero_pd(), p, idx, _mm256_castsi256_pd(_mm256_set1_epi64x(-1)), 8);
+}
+
+/// H = e^{-Z} E1(-Z) + log(-Z) with e^{-Z} E1(-Z) from the Taylor table (as TaylorTable::eval in
+/// complex_expint.cpp: Horner in d^2 on the even and odd terms, d = -Z - centre), the coefficients gathered
+/// per lane from the lane's cell; lanes outside `use` read cell 0 (zeros) and are not meant to be used.
+/// @param[in]  V, X    -Z = (-V, X), 6 < |Z| < 40 in the lanes of `use`.
+/// @param[in]  use     lanes to evaluate.
+/// @param[in]  t       the table.
+/// @param[in]  lr, li  log(-Z).
+/// @param[out] Hr, Hi  H.
+inline void table_H(v4 V, v4 X, v4 use, const KernelTaylorTable& t, v4 lr, v4 li, v4& Hr, v4& Hi) {
+  const v4 zero = set1(0.0), half = set1(0.5), last = set1(t.cells_per_axis - 1);
+  const v4 fv = vmin(_mm256_floor_pd(V), last), fx = vmin(_mm256_floor_pd(X), last);
+  const v4 dr = (fv + half) - V, di = X - (fx + half);  // -Z - centre, centre = (-(fv + 1/2), fx + 1/2)
+  const v4 cell = vand(use, fv * set1(t.cells_per_axis) + fx);
+  const __m128i base = _mm256_cvttpd_epi32(cell * set1(t.stride));
+  const v4 d2r = dr * dr - di * di, d2i = set1(2.0) * dr * di;
+  v4 er = zero, ei = zero, odr = zero, odi = zero;
+  for (int k = t.stride - 2; k >= 0; k -= 2) {
+    const __m128i ie = _mm_add_epi32(base, _mm_set1_epi32(k)), io = _mm_add_epi32(base, _mm_set1_epi32(k + 1));
+    const v4 aer = gather(t.re, ie), aei = gather(t.im, ie), aor = gather(t.re, io), aoi = gather(t.im, io);
+    v4 tr = er * d2r - ei * d2i + aer;
+    ei = er * d2i + ei * d2r + aei;
+    er = tr;
+    tr = odr * d2r - odi * d2i + aor;
+    odi = odr * d2i + odi * d2r + aoi;
+    odr = tr;
+  }
+  Hr = er + (dr * odr - di * odi) + lr;
+  Hi = ei + (dr * odi + di * odr) + li;
+}
+
 }  // namespace
 
 int wave_nodes(const KernelPolyline& poly, const KernelWave& wave, double y, double z, double fld_re, double fld_im,
@@ -156,55 +240,25 @@ int wave_nodes(const KernelPolyline& poly, const KernelWave& wave, double y, dou
     // Series region of choose_method for -Z = (-V, X) in the second quadrant (Re <= 0): |Z| <= 6; Z = 0 is
     // left to the caller, as are the Taylor-table and larger arguments.
     const v4 r2 = V * V + X * X;
+    // choose_method for -Z = (-V, X), second quadrant: the power series for |Z| <= 6 (Z = 0 is left to the
+    // caller), the Taylor table for 6 < |Z| < 40; the caller takes the rest.
     const v4 series = le(r2, set1(kSeriesLeftR2));
-    const v4 r = _mm256_sqrt_pd(r2);
     const v4 ok = vandnot(vand(eq(V, zero), eq(X, zero)), series);
-    const int okb = bits(ok);
+    const v4 tab = vandnot(series, lt(r2, set1(kTableR2)));
+    const int lanes = (1 << c) - 1;
+    const int okb = bits(ok) & lanes, tb = bits(tab) & lanes;
     for (int l = 0; l < c; ++l) {
-      if (!(okb & (1 << l))) rest[nrest++] = k + l;
+      if (!((okb | tb) & (1 << l))) rest[nrest++] = k + l;
     }
-    if ((okb & ((1 << c) - 1)) == 0) continue;
-    // Degree from the largest |Z| among the series lanes (kSeries.steps, as ein_series).
-    double rl[kW];
-    store(rl, vand(ok, r));
-    double rmax = 0.0;
-    for (int l = 0; l < c; ++l) rmax = rl[l] > rmax ? rl[l] : rmax;
-    int bucket = static_cast<int>(4.0 * rmax);
-    if (bucket < 4.0 * rmax) ++bucket;  // ceil
-    if (bucket > kBuckets - 1) bucket = kBuckets - 1;
-    const int J = kSeries.steps[bucket];
-    // Ein(zz), zz = -Z = (-V, X), by four interleaved Horner chains in w = zz^4 (as ein_series).
-    const v4 zr = zero - V, zi = X;
-    const v4 z2r = zr * zr - zi * zi, z2i = set1(2.0) * zr * zi;
-    const v4 wr = z2r * z2r - z2i * z2i, wi = set1(2.0) * z2r * z2i;
-    const double* cf = kSeries.c;
-    const int top = 4 * (J - 1) + 1;
-    v4 s0r = set1(cf[top]), s1r = set1(cf[top + 1]), s2r = set1(cf[top + 2]), s3r = set1(cf[top + 3]);
-    v4 s0i = zero, s1i = zero, s2i = zero, s3i = zero;
-    for (int j = J - 2; j >= 0; --j) {
-      const int q = 4 * j + 1;
-      v4 tr = s0r * wr - s0i * wi + set1(cf[q]);
-      s0i = s0r * wi + s0i * wr;
-      s0r = tr;
-      tr = s1r * wr - s1i * wi + set1(cf[q + 1]);
-      s1i = s1r * wi + s1i * wr;
-      s1r = tr;
-      tr = s2r * wr - s2i * wi + set1(cf[q + 2]);
-      s2i = s2r * wi + s2i * wr;
-      s2r = tr;
-      tr = s3r * wr - s3i * wi + set1(cf[q + 3]);
-      s3i = s3r * wi + s3i * wr;
-      s3r = tr;
+    if ((okb | tb) == 0) continue;
+    v4 Hr = zero, Hi = zero;
+    if (okb != 0) series_H(V, X, ok, Er, Ei, lr, li, c, Hr, Hi);
+    if (tb != 0) {
+      v4 Tr, Ti;
+      table_H(V, X, tab, wave.taylor, lr, li, Tr, Ti);
+      Hr = sel(tab, Tr, Hr);
+      Hi = sel(tab, Ti, Hi);
     }
-    v4 qr = s2r + (zr * s3r - zi * s3i), qi = s2i + (zr * s3i + zi * s3r);
-    v4 tr = s1r + (zr * qr - zi * qi), ti = s1i + (zr * qi + zi * qr);
-    qr = s0r + (zr * tr - zi * ti);
-    qi = s0i + (zr * ti + zi * tr);
-    const v4 er = zr * qr - zi * qi - set1(kEulerGamma), ei = zr * qi + zi * qr;  // Ein - gamma
-    // H = e^{-Z} (Ein - gamma) + (1 - e^{-Z}) log(-Z)   (A&S 5.1.11)
-    const v4 one = set1(1.0);
-    const v4 Hr = Er * er - Ei * ei + (one - Er) * lr + Ei * li;
-    const v4 Hi = Er * ei + Ei * er + (one - Er) * li - Ei * lr;
     store_n(out.H_re + k, Hr, c);
     store_n(out.H_im + k, Hi, c);
   }

@@ -19,10 +19,22 @@ struct KernelPolyline {
   const double *ty = nullptr, *tz = nullptr, *ny = nullptr, *nz = nullptr, *L = nullptr;
 };
 
+/// The Taylor table of e^z E1(z) (complex_expint.cpp) for 6 < |z| < 40, Re z <= 0, Im z >= 0: unit cells
+/// (iv, ix) = (floor(-Re z), floor(Im z)), cell c = iv * cells_per_axis + ix centred at (-(iv + 1/2), ix + 1/2),
+/// coefficient k of cell c at c * stride + k (zero-padded), e^z E1(z) = sum_k a_k (z - centre)^k.
+struct KernelTaylorTable {
+  const double *re = nullptr, *im = nullptr;
+  int stride = 0, cells_per_axis = 0;
+};
+
+/// @return the table (built on first use, thread-safe); defined in complex_expint.cpp.
+KernelTaylorTable taylor_table_view();
+
 /// Per-frequency source factors e^{K zeta} (cos K xi - i sin K xi) of each node (PolylineWave::src_re, src_im).
 struct KernelWave {
   double K = 0.0, log_K = 0.0, c_len = 0.0;
   const double *src_re = nullptr, *src_im = nullptr;
+  KernelTaylorTable taylor;  ///< for the nodes with 6 < |Z| < 40
 };
 
 /// Node values of the regular part (WaveNode), structure-of-arrays, one entry per node.
@@ -32,16 +44,16 @@ struct KernelNodes {
 
 namespace avx2 {
 
-/// Node stage of wave_row for field point (y, z): e^{-Z}, Z log(-Z) and, where the power series of Ein
-/// is the method (detail::choose_method), H = e^{-Z} E1(-Z) + log(-Z).
+/// Node stage of wave_row for field point (y, z): e^{-Z}, Z log(-Z) and, where the power series of Ein or
+/// the Taylor table is the method (detail::choose_method), H = e^{-Z} E1(-Z) + log(-Z).
 /// @param[in]  poly, wave       polyline and frequency data.
 /// @param[in]  y, z             field point.
 /// @param[in]  fld_re, fld_im   e^{Kz} (cos Ky + i sin Ky).
 /// @param[in]  half_log_r3      per node, 0.5 log r3^2 (geometry stage).
 /// @param[in]  arg_mZ           per node, arg(-Z).
 /// @param[out] out              per node values.
-/// @param[out] rest             indices of the nodes whose H is NOT set (continued fraction, asymptotic
-///                              or Z = 0); the caller evaluates those.
+/// @param[out] rest             indices of the nodes whose H is NOT set (|Z| >= 40 or Z = 0); the caller
+///                              evaluates those.
 /// @return the number of entries written to rest.
 int wave_nodes(const KernelPolyline& poly, const KernelWave& wave, double y, double z, double fld_re, double fld_im,
                const double* half_log_r3, const double* arg_mZ, KernelNodes out, int* rest);

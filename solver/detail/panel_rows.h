@@ -58,7 +58,7 @@ struct PolylineWave {
   /// conjugate serves y < xi).
   std::vector<double> src_re, src_im;
   /// @return the kernel view.
-  KernelWave kernel() const { return {K, log_K, c_len, src_re.data(), src_im.data()}; }
+  KernelWave kernel() const { return {K, log_K, c_len, src_re.data(), src_im.data(), taylor_table_view()}; }
 };
 
 /// @param[in] f  frames.
