@@ -61,7 +61,8 @@ double omega_of(double r) { return std::sqrt(9.81 * 2 * M_PI / (r * 175.0)); }
 /// Issue "motions": SR108, 24 stations, 31 wave lengths, 5 headings, one speed, one core.
 /// stage 0: slicing and set-up only (make_problem + SeakeepingSolver); 1: + the section solves on the
 /// frequency grid (precompute); 2: the whole solve (+ strip integration and equations of motion for the
-/// 155 conditions). The split is the difference of the medians. Second argument: panels per station.
+/// 155 conditions); 3: the strip integration and equations of motion alone (stages 0 and 1 untimed).
+/// Second argument: panels per station.
 void BM_Sr108_24st_31wl_5head_1speed(benchmark::State& state) {
   static const Sr108Case c;
   app::ProblemOptions po;
@@ -70,6 +71,7 @@ void BM_Sr108_24st_31wl_5head_1speed(benchmark::State& state) {
   const int stage = static_cast<int>(state.range(0));
   const double U = 0.275 * std::sqrt(9.81 * 175);
   for (auto _ : state) {
+    if (stage == 3) state.PauseTiming();
     SeakeepingSolver s(app::make_problem(c.mesh, 9.5, 0.0, c.mass, po));
     if (stage == 0) {
       benchmark::DoNotOptimize(s.section_solves());
@@ -80,7 +82,8 @@ void BM_Sr108_24st_31wl_5head_1speed(benchmark::State& state) {
       for (int i = 0; i < 31; ++i)
         we.push_back(make_wave_condition(omega_of(0.3 + 0.09 * i), U, chi * M_PI / 180, 9.81).omega_e_rad_s);
     s.precompute(we, 1);
-    if (stage == 2) {
+    if (stage == 3) state.ResumeTiming();
+    if (stage >= 2) {
       double sum = 0;
       for (double chi : {180.0, 150.0, 120.0, 90.0, 60.0})
         for (int i = 0; i < 31; ++i) sum += std::abs(s.solve(U, chi, omega_of(0.3 + 0.09 * i)).motion_travel(1));
@@ -89,7 +92,31 @@ void BM_Sr108_24st_31wl_5head_1speed(benchmark::State& state) {
     state.counters["section_solves"] = s.section_solves();
   }
 }
-BENCHMARK(BM_Sr108_24st_31wl_5head_1speed)->ArgsProduct({{0, 1, 2}, {40, 60}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Sr108_24st_31wl_5head_1speed)->ArgsProduct({{0, 1, 2, 3}, {40, 60}})->Unit(benchmark::kMillisecond);
+
+/// The strip integration and equations of motion of the issue-5 case alone (40 panels): the 155 conditions
+/// once untimed (section solves and the interpolated sections cached), then timed again.
+void BM_Sr108StripAndMotions155(benchmark::State& state) {
+  static const Sr108Case c;
+  app::ProblemOptions po;
+  po.lpp_m = 175;
+  po.panels = 40;
+  const double U = 0.275 * std::sqrt(9.81 * 175);
+  SeakeepingSolver s(app::make_problem(c.mesh, 9.5, 0.0, c.mass, po));
+  std::vector<double> we;
+  for (double chi : {180.0, 150.0, 120.0, 90.0, 60.0})
+    for (int i = 0; i < 31; ++i) we.push_back(make_wave_condition(omega_of(0.3 + 0.09 * i), U, chi * M_PI / 180, 9.81).omega_e_rad_s);
+  s.precompute(we, 1);
+  auto sweep = [&] {
+    double sum = 0;
+    for (double chi : {180.0, 150.0, 120.0, 90.0, 60.0})
+      for (int i = 0; i < 31; ++i) sum += std::abs(s.solve(U, chi, omega_of(0.3 + 0.09 * i)).motion_travel(1));
+    return sum;
+  };
+  sweep();
+  for (auto _ : state) benchmark::DoNotOptimize(sweep());
+}
+BENCHMARK(BM_Sr108StripAndMotions155)->Unit(benchmark::kMillisecond);
 
 /// Issue "drift end to end": the whole example (3 drift angles x 2 headings x 2 speeds x 28 wave
 /// lengths) on one core, without the output files.

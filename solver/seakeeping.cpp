@@ -14,6 +14,10 @@
 #include "solver/section_panels.h"
 
 namespace driftstrip {
+namespace {
+/// Grading of the frequency grid (precompute): omega_i = lo + (hi - lo) (i / (n - 1))^kGridPower.
+constexpr double kGridPower = 1.3;
+}  // namespace
 
 Vector5cd travel_to_hull(const Vector5cd& t, double beta, Complex surge) {
   const double c = std::cos(beta), s = std::sin(beta);
@@ -102,10 +106,15 @@ void SeakeepingSolver::precompute(const std::vector<double>& omegas, int threads
   todo.erase(std::unique(todo.begin(), todo.end()), todo.end());
   if (todo.empty()) return;
   if (p_.frequency_grid >= 4 && static_cast<int>(todo.size()) > p_.frequency_grid) {
-    // A uniform grid over the requested range; interpolation needs the grid to cover it.
+    // A grid over the requested range (interpolation needs it to cover every frequency), graded towards the
+    // low frequencies: omega_i = lo + (hi - lo) u_i^kGridPower with u uniform. The section potentials vary
+    // fastest there (K B small: the sway added mass goes like log K B); with the power 1.3 a 36-point grid
+    // interpolates the SR108 RAOs as well as 40 uniform points did (docs/theory.md, frequency grid).
     const double lo = todo.front(), hi = todo.back();
     grid_.clear();
-    for (int i = 0; i < p_.frequency_grid; ++i) grid_.push_back(lo + (hi - lo) * i / (p_.frequency_grid - 1));
+    for (int i = 0; i < p_.frequency_grid; ++i)
+      grid_.push_back(lo + (hi - lo) * std::pow(static_cast<double>(i) / (p_.frequency_grid - 1), kGridPower));
+    grid_.back() = hi;  // exactly (pow(1, p) is 1, but keep the end exact whatever the power)
     solve_into_cache(grid_, threads, cancel);
     return;
   }
@@ -159,13 +168,14 @@ void SeakeepingSolver::solve_into_cache(const std::vector<double>& omegas, int t
 }
 
 std::vector<RadiationSolution> SeakeepingSolver::interpolate(double w) const {
-  // 4-point Lagrange interpolation in omega on the uniform grid (3rd order; the grid spans every
+  // 4-point Lagrange interpolation in omega on the graded grid (3rd order; the grid spans every
   // requested frequency). The potentials are interpolated and a, b recomputed from them at w
   // exactly as the BEM does (a = rho Re T, b = -rho w Im T, T_kj = -sum psi_j n_k ds in the
   // API's e^{+i omega t} convention), so that coefficients and potentials stay consistent.
   const int n = static_cast<int>(grid_.size());
-  const double h = (grid_.back() - grid_.front()) / (n - 1);
-  int i0 = static_cast<int>(std::floor((w - grid_.front()) / h)) - 1;
+  // interval of w from the inverse of the grading, then the stencil of four nodes around it
+  const double u = std::pow(std::clamp((w - grid_.front()) / (grid_.back() - grid_.front()), 0.0, 1.0), 1.0 / kGridPower);
+  int i0 = static_cast<int>(std::floor(u * (n - 1))) - 1;
   i0 = std::clamp(i0, 0, n - 4);
   double wt[4];
   for (int a = 0; a < 4; ++a) {
@@ -174,20 +184,23 @@ std::vector<RadiationSolution> SeakeepingSolver::interpolate(double w) const {
       if (b != a) wt[a] *= (w - grid_[i0 + b]) / (grid_[i0 + a] - grid_[i0 + b]);
   }
   std::vector<RadiationSolution> out;
+  out.reserve(stations_.size());
   for (std::size_t k = 0; k < stations_.size(); ++k) {
-    const RadiationSolution& ref = cache_.at(grid_[i0])[k];
-    RadiationSolution r = ref;
+    const RadiationSolution& g0 = cache_.at(grid_[i0])[k];
+    const RadiationSolution& g1 = cache_.at(grid_[i0 + 1])[k];
+    const RadiationSolution& g2 = cache_.at(grid_[i0 + 2])[k];
+    const RadiationSolution& g3 = cache_.at(grid_[i0 + 3])[k];
+    // Geometry from the first grid solution; potentials and Kochin functions interpolated in one pass each
+    // (the same sums, in the same order, as accumulating them from zero).
+    RadiationSolution r;
     r.omega_rad_s = w;
     r.wave_number_1_m = w * w / p_.bem.g_m_s2;
-    r.potential.setZero();
-    r.kochin_plus.setZero();
-    r.kochin_minus.setZero();
-    for (int a = 0; a < 4; ++a) {
-      const RadiationSolution& g = cache_.at(grid_[i0 + a])[k];
-      r.potential += wt[a] * g.potential;
-      r.kochin_plus += wt[a] * g.kochin_plus;
-      r.kochin_minus += wt[a] * g.kochin_minus;
-    }
+    r.panels = g0.panels;
+    r.normal_velocity = g0.normal_velocity;
+    r.interior_points = g0.interior_points;
+    r.potential = wt[0] * g0.potential + wt[1] * g1.potential + wt[2] * g2.potential + wt[3] * g3.potential;
+    r.kochin_plus = wt[0] * g0.kochin_plus + wt[1] * g1.kochin_plus + wt[2] * g2.kochin_plus + wt[3] * g3.kochin_plus;
+    r.kochin_minus = wt[0] * g0.kochin_minus + wt[1] * g1.kochin_minus + wt[2] * g2.kochin_minus + wt[3] * g3.kochin_minus;
     Eigen::Matrix3cd T = Eigen::Matrix3cd::Zero();
     for (std::size_t p = 0; p < r.panels.size(); ++p)
       for (int i = 0; i < 3; ++i)
@@ -237,8 +250,9 @@ ConditionResult SeakeepingSolver::solve(double speed, double heading_deg, double
   so.rho_kg_m3 = p_.bem.rho_kg_m3;
   so.g_m_s2 = p_.bem.g_m_s2;
   so.transom_terms = p_.transom_terms;
-  const StripCoefficients coef = strip_coefficients(stations_, sections, speed, so);
-  const WaveExcitation exc = strip_excitation(stations_, sections, wave, so);
+  const StripCondition strip = strip_condition(stations_, sections, wave, so);
+  const StripCoefficients& coef = strip.coefficients;
+  const WaveExcitation& exc = strip.excitation;
   // The added (viscous) roll damping acts on the ship's own roll, about its x axis: it is a
   // fraction of critical of the hull-frame roll, B44 = 2 zeta sqrt(C44 (M44 + A44)), and enters the
   // travel-frame equations as the rotated tensor (roll-roll cos^2, roll-pitch, pitch-pitch sin^2).

@@ -29,9 +29,10 @@ struct SeakeepingProblem {
   double roll_critical_fraction = 0.05;
   double lpp_m = 0;  ///< for lambda/L
   bool transom_terms = true;
-  /// Section solutions on a grid of this many encounter frequencies, interpolated between them,
-  /// when a precompute asks for more distinct frequencies than that (0: always solve directly).
-  int frequency_grid = 40;
+  /// Section solutions on a grid of this many encounter frequencies (graded towards the low ones),
+  /// interpolated between them, when a precompute asks for more distinct frequencies than that
+  /// (0: always solve directly).
+  int frequency_grid = 36;
 };
 
 /// Thrown by SeakeepingSolver::precompute when its cancel callback asks to stop.

@@ -3,6 +3,7 @@
 #include "solver/section_bem.h"
 
 #include "solver/green2d.h"
+#include "solver/detail/exp_moments.h"
 #include "solver/detail/panel_rows.h"
 #include "solver/detail/dense_kernels.h"
 
@@ -181,36 +182,6 @@ inline double roll_normal(const Vector2d& q, const Vector2d& n, const Vector2d& 
   return (q.x() - axis.x()) * n.y() - (q.y() - axis.y()) * n.x();
 }
 
-/// Integrals over one straight panel of e^{alpha + beta s} and s e^{alpha + beta s}, s in [0, L]:
-/// I0 = e^alpha L (e^x - 1)/x, I1 = e^alpha L^2 (e^x (x - 1) + 1)/x^2 with x = beta L; power series for
-/// |x| < 0.05 (no cancellation; 10 terms reach 1e-17), closed form otherwise (cancellation <= 1/|x|^2 eps).
-/// @param[in] alpha, beta  exponent coefficients.
-/// @param[in] L            panel length.
-/// @param[out] I0, I1      the two moments.
-void exp_moments(cd alpha, cd beta, double L, cd& I0, cd& I1) {
-  const cd x = beta * L;
-  const cd ea = std::exp(alpha);
-  cd f0, f1;
-  if (std::norm(x) < 0.0025) {
-    // (e^x - 1)/x = sum x^n/(n+1)!,  (e^x(x-1)+1)/x^2 = sum x^n/(n! (n+2))
-    cd term = 1.0;  // x^n / n!
-    f0 = 0.0;
-    f1 = 0.0;
-    for (int n = 0; n < 10; ++n) {
-      f0 += term * (1.0 / (n + 1));
-      f1 += term * (1.0 / (n + 2));
-      term *= x * (1.0 / (n + 1));
-    }
-  } else {
-    const cd ex = std::exp(x);
-    const cd inv_x = 1.0 / x;
-    f0 = (ex - 1.0) * inv_x;
-    f1 = (ex * (x - 1.0) + 1.0) * inv_x * inv_x;
-  }
-  I0 = ea * L * f0;
-  I1 = ea * L * L * f1;
-}
-
 /// Exact moments of the incident-wave exponential e^{K zeta + i s K xi} over every panel, s = +1 and -1:
 /// used for the diffraction normal velocity, the Froude-Krylov force and the Kochin functions.
 struct PanelMoments {
@@ -225,10 +196,10 @@ std::vector<PanelMoments> panel_moments(const std::vector<Panel>& panels, double
   for (std::size_t i = 0; i < panels.size(); ++i) {
     const Panel& p = panels[i];
     const Vector2d t = (p.end - p.start) / p.length;
-    for (int k = 0; k < 2; ++k) {
-      const double s = k == 0 ? 1.0 : -1.0;
-      exp_moments(cd(K * p.start.y(), s * K * p.start.x()), cd(K * t.y(), s * K * t.x()), p.length, m[i].I0[k], m[i].I1[k]);
-    }
+    detail::exp_moments(cd(K * p.start.y(), K * p.start.x()), cd(K * t.y(), K * t.x()), p.length, m[i].I0[0], m[i].I1[0]);
+    // s = -1: the exponent is the conjugate, and so are its moments (L is real)
+    m[i].I0[1] = std::conj(m[i].I0[0]);
+    m[i].I1[1] = std::conj(m[i].I1[0]);
   }
   return m;
 }

@@ -77,6 +77,8 @@
 /// ==============================================================================================
 #include "solver/strip.h"
 
+#include "solver/detail/exp_moments.h"
+
 #include "solver/station_hydrostatics.h"
 
 #include <algorithm>
@@ -98,7 +100,10 @@ struct PreparedSection {
   bool empty = true;
   double area_m2 = 0;
   Eigen::Matrix3cd t = Eigen::Matrix3cd::Zero();  ///< t_bc = omega_e^2 a_bc - i omega_e b_bc
-  Eigen::Matrix<Complex, Eigen::Dynamic, 3> psi;  ///< potentials, roll about the origin
+  /// The solver's potentials psi' (roll about its axis) and the roll shift P: potentials with roll about the
+  /// origin are psi = psi' P^T (roll_shift_matrix), applied to the sectional integrals rather than to psi'.
+  const Eigen::Matrix<Complex, Eigen::Dynamic, 3>* potential = nullptr;
+  Eigen::Matrix3d roll_shift = Eigen::Matrix3d::Identity();
   const std::vector<Panel>* panels = nullptr;
   const SectionGeometry* geometry = nullptr;
 };
@@ -229,7 +234,8 @@ PreparedHull prepare(const std::vector<StripStation>& stations, const std::vecto
       }
       check_coefficients_match_potentials(sol, opt.rho_kg_m3);
       const Eigen::Matrix3d p = roll_shift_matrix(roll_axis_of(sol));
-      ps.psi = sol.potential * p.transpose().cast<Complex>();
+      ps.potential = &sol.potential;
+      ps.roll_shift = p;
       Eigen::Matrix3d a = p * sol.added_mass * p.transpose();
       Eigen::Matrix3d b = p * sol.damping * p.transpose();
       if (opt.symmetrize_section_coefficients) {
@@ -258,31 +264,32 @@ PreparedHull prepare(const std::vector<StripStation>& stations, const std::vecto
   return hull;
 }
 
-/// 3-point Gauss-Legendre nodes and weights on [-1, 1].
-constexpr std::array<double, 3> kGaussNodes{-0.7745966692414834, 0.0, 0.7745966692414834};
-constexpr std::array<double, 3> kGaussWeights{5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0};
-
 /// Sectional Froude-Krylov integrals Int_c n_b e^{k z - i k y sin chi} dl, b = sway, heave, roll
-/// (roll about the origin), over the exact contour segments (3-point Gauss per segment; n into the
-/// fluid is (t_z, -t_y) for the contour direction t, starboard -> keel -> port).
+/// (roll about the origin), over the exact contour segments, each in closed form (the exponent is linear
+/// along a segment: detail::exp_moments, as the section solver's incident-wave moments; n into the fluid
+/// is (t_z, -t_y) for the contour direction t, starboard -> keel -> port, and n4 = y n_z - z n_y is
+/// n4(start) - s along it).
 /// @param[in] g section @param[in] k wave number @param[in] sin_chi sin of the heading
 Eigen::Vector3cd froude_krylov_contour_integral(const SectionGeometry& g, double k, double sin_chi) {
   Eigen::Vector3cd s = Eigen::Vector3cd::Zero();
+  auto wave = [&](const Eigen::Vector2d& q) { return std::exp(Complex(k * q.y(), -k * q.x() * sin_chi)); };
   for (const auto& piece : g.pieces) {
     const std::size_t segments = piece.points.size() - (piece.closed ? 0 : 1);
+    Complex e0 = wave(piece.points[0]);  // the exponential at the segment's start, carried over to the next
     for (std::size_t i = 0; i < segments; ++i) {
       const Eigen::Vector2d p0 = piece.points[i], p1 = piece.points[(i + 1) % piece.points.size()];
+      const Complex e1 = wave(p1);
       const Eigen::Vector2d d = p1 - p0;
       const double len = d.norm();
-      if (len == 0.0) continue;
-      const Eigen::Vector2d n(d.y() / len, -d.x() / len);
-      for (int q = 0; q < 3; ++q) {
-        const Eigen::Vector2d r = 0.5 * (p0 + p1) + 0.5 * kGaussNodes[q] * d;
-        const Complex e = std::exp(Complex(k * r.y(), -k * r.x() * sin_chi)) * (0.5 * len * kGaussWeights[q]);
-        s(0) += n.x() * e;
-        s(1) += n.y() * e;
-        s(2) += (r.x() * n.y() - r.y() * n.x()) * e;
+      if (len > 0.0) {
+        const Eigen::Vector2d t = d / len, n(t.y(), -t.x());
+        Complex i0, i1;
+        detail::exp_moments_from_ends(e0, e1, Complex(k * d.y(), -k * d.x() * sin_chi), len, i0, i1);
+        s(0) += n.x() * i0;
+        s(1) += n.y() * i0;
+        s(2) += (p0.x() * n.y() - p0.y() * n.x()) * i0 - i1;
       }
+      e0 = e1;
     }
   }
   return s;
@@ -298,9 +305,9 @@ Eigen::Vector3cd diffraction_contour_integral(const PreparedSection& s, double k
     const Panel& pn = panels[p];
     const Complex weight = (kI * pn.normal.y() + pn.normal.x() * sin_chi) *
                            std::exp(Complex(k * pn.midpoint.y(), -k * pn.midpoint.x() * sin_chi)) * pn.length;
-    for (int b = 0; b < 3; ++b) sum(b) += s.psi(static_cast<Eigen::Index>(p), b) * weight;
+    for (int c = 0; c < 3; ++c) sum(c) += (*s.potential)(static_cast<Eigen::Index>(p), c) * weight;
   }
-  return sum;
+  return s.roll_shift.cast<Complex>() * sum;  // Int psi' P^T ... = P Int psi' ...
 }
 
 }  // namespace
@@ -317,24 +324,34 @@ std::vector<double> trapezoid_weights(const std::vector<double>& x) {
 }
 
 Eigen::Vector2d roll_axis_of(const RadiationSolution& s) {
-  const Eigen::Index n = static_cast<Eigen::Index>(s.panels.size());
-  if (n == 0 || s.normal_velocity.rows() != n) throw std::invalid_argument("roll_axis_of: no panels");
-  Eigen::MatrixXd m(n, 2);
-  Eigen::VectorXd d(n);
+  const std::size_t n = s.panels.size();
+  if (n == 0 || static_cast<std::size_t>(s.normal_velocity.rows()) != n) throw std::invalid_argument("roll_axis_of: no panels");
+  // Least squares for (y_c, z_c) in n4' - n4(O) = -y_c n_z + z_c n_y over the panels, by its 2 x 2 normal
+  // equations (the columns (-n_z, n_y) of a section's panels are far from parallel; no allocation in
+  // this per-condition call), then the residual of every panel.
+  auto rhs = [&](std::size_t p) {
+    const Panel& pn = s.panels[p];
+    return s.normal_velocity(static_cast<Eigen::Index>(p), 2) - (pn.midpoint.x() * pn.normal.y() - pn.midpoint.y() * pn.normal.x());
+  };
+  Eigen::Matrix2d ata = Eigen::Matrix2d::Zero();
+  Eigen::Vector2d atd = Eigen::Vector2d::Zero();
   double scale = 0, bad = 0;
-  for (Eigen::Index p = 0; p < n; ++p) {
-    const Panel& pn = s.panels[static_cast<std::size_t>(p)];
-    const double y = pn.midpoint.x(), z = pn.midpoint.y(), ny = pn.normal.x(), nz = pn.normal.y();
-    bad = std::max({bad, std::abs(s.normal_velocity(p, 0) - ny), std::abs(s.normal_velocity(p, 1) - nz)});
-    // n4' - n4(O) = -y_c n_z + z_c n_y
-    m(p, 0) = -nz;
-    m(p, 1) = ny;
-    d(p) = s.normal_velocity(p, 2) - (y * nz - z * ny);
+  for (std::size_t p = 0; p < n; ++p) {
+    const Panel& pn = s.panels[p];
+    const Eigen::Index i = static_cast<Eigen::Index>(p);
+    bad = std::max({bad, std::abs(s.normal_velocity(i, 0) - pn.normal.x()), std::abs(s.normal_velocity(i, 1) - pn.normal.y())});
+    const Eigen::Vector2d row(-pn.normal.y(), pn.normal.x());
+    ata += row * row.transpose();
+    atd += row * rhs(p);
     scale = std::max(scale, pn.midpoint.norm());
   }
-  const Eigen::Vector2d axis = m.colPivHouseholderQr().solve(d);
-  const double resid = (m * axis - d).cwiseAbs().maxCoeff();
-  if (bad > 1e-9 || resid > 1e-9 * std::max(scale, 1.0)) {
+  const Eigen::Vector2d axis = ata.ldlt().solve(atd);
+  double resid = 0;
+  for (std::size_t p = 0; p < n; ++p) {
+    const Panel& pn = s.panels[p];
+    resid = std::max(resid, std::abs(-pn.normal.y() * axis.x() + pn.normal.x() * axis.y() - rhs(p)));
+  }
+  if (bad > 1e-9 || !(resid <= 1e-9 * std::max(scale, 1.0))) {
     std::ostringstream os;
     os << "roll_axis_of: normal_velocity is not (n_y, n_z, (y-y_c) n_z - (z-z_c) n_y) of the panels"
        << " (deviation " << bad << ", roll residual " << resid << ")";
@@ -368,9 +385,10 @@ std::vector<RadiationSolution> solve_stations(const std::vector<StripStation>& s
   return out;
 }
 
-StripCoefficients strip_coefficients(const std::vector<StripStation>& stations, const std::vector<RadiationSolution>& sections,
-                                     double speed_m_s, const StripOptions& opt) {
-  const PreparedHull hull = prepare(stations, sections, opt);
+namespace {
+
+/// strip_coefficients on prepared sections. @param[in] hull prepared sections @param[in] speed_m_s speed
+StripCoefficients coefficients_of(const PreparedHull& hull, double speed_m_s) {
   const double w = hull.omega_e_rad_s;
   const double u = speed_m_s;
   Matrix5cd t3 = Matrix5cd::Zero();
@@ -399,9 +417,9 @@ StripCoefficients strip_coefficients(const std::vector<StripStation>& stations, 
   return c;
 }
 
-WaveExcitation strip_excitation(const std::vector<StripStation>& stations, const std::vector<RadiationSolution>& sections,
-                                const WaveCondition& wave, const StripOptions& opt) {
-  const PreparedHull hull = prepare(stations, sections, opt);
+/// strip_excitation on prepared sections. @param[in] hull prepared sections @param[in] wave incident wave
+/// @param[in] opt options
+WaveExcitation excitation_of(const PreparedHull& hull, const WaveCondition& wave, const StripOptions& opt) {
   if (!(wave.omega_e_rad_s > 0)) throw std::invalid_argument("strip_excitation: omega_e must be > 0");
   if (std::abs(hull.omega_e_rad_s - wave.omega_e_rad_s) > 1e-9 * wave.omega_e_rad_s)
     throw std::invalid_argument("strip_excitation: sections solved at another frequency than omega_e");
@@ -436,6 +454,24 @@ WaveExcitation strip_excitation(const std::vector<StripStation>& stations, const
   }
   out.total = out.froude_krylov + out.diffraction;
   return out;
+}
+
+}  // namespace
+
+StripCoefficients strip_coefficients(const std::vector<StripStation>& stations, const std::vector<RadiationSolution>& sections,
+                                     double speed_m_s, const StripOptions& opt) {
+  return coefficients_of(prepare(stations, sections, opt), speed_m_s);
+}
+
+WaveExcitation strip_excitation(const std::vector<StripStation>& stations, const std::vector<RadiationSolution>& sections,
+                                const WaveCondition& wave, const StripOptions& opt) {
+  return excitation_of(prepare(stations, sections, opt), wave, opt);
+}
+
+StripCondition strip_condition(const std::vector<StripStation>& stations, const std::vector<RadiationSolution>& sections,
+                               const WaveCondition& wave, const StripOptions& opt) {
+  const PreparedHull hull = prepare(stations, sections, opt);
+  return {coefficients_of(hull, wave.speed_m_s), excitation_of(hull, wave, opt)};
 }
 
 }  // namespace driftstrip

@@ -98,6 +98,22 @@ StripCoefficients strip_coefficients(const std::vector<StripStation>& stations, 
 WaveExcitation strip_excitation(const std::vector<StripStation>& stations, const std::vector<RadiationSolution>& sections,
                                 const WaveCondition& wave, const StripOptions& opt = {});
 
+/// Both results of one condition.
+struct StripCondition {
+  StripCoefficients coefficients;
+  WaveExcitation excitation;
+};
+
+/// strip_coefficients(stations, sections, wave.speed_m_s, opt) and strip_excitation(stations, sections,
+/// wave, opt) from one preparation of the sections (the sweep's per-condition call; same results).
+/// @param[in] stations hull stations
+/// @param[in] sections section solutions at wave.omega_e_rad_s
+/// @param[in] wave incident wave (make_wave_condition); omega_e must be > 0
+/// @param[in] opt options
+/// @throws std::invalid_argument as strip_coefficients and strip_excitation
+StripCondition strip_condition(const std::vector<StripStation>& stations, const std::vector<RadiationSolution>& sections,
+                               const WaveCondition& wave, const StripOptions& opt = {});
+
 // ---- lower-level pieces, exposed for tests --------------------------------------------------
 
 /// Trapezoid weights for integrating over the (sorted, strictly increasing) positions x.

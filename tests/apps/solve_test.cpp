@@ -152,27 +152,35 @@ TEST(Drift, LongWavePhasesFollowTheConventions) {
 }
 
 TEST(Drift, FrequencyGridInterpolationMatchesDirectSolves) {
-  // Sections solved on a 40-point grid of encounter frequencies and interpolated must give the
-  // motions of direct solves: measured 1.7e-5 of the largest nondimensional response (4-point
-  // Lagrange, grid spacing about 0.04 rad/s here).
+  // Sections solved on a grid of encounter frequencies (graded towards the low ones, seakeeping.cpp) and
+  // interpolated must give the motions of direct solves, on a 40-point grid and on the default one (36):
+  // measured 1.4e-5 on both here (4-point Lagrange; the uniform 40-point grid before gave 1.7e-5).
   const double U = 0.275 * std::sqrt(9.81 * 175);
-  SeakeepingSolver direct = sr108().solver(10.0, 0), grid = sr108().solver(10.0, 40);
+  SeakeepingSolver direct = sr108().solver(10.0, 0);
   std::vector<double> ratios, we;
   for (int i = 0; i < 28; ++i) ratios.push_back(0.3 + 0.1 * i);
   for (double chi : {180.0, 90.0})
     for (double r : ratios) we.push_back(make_wave_condition(omega_of(r), U, chi * kDeg, 9.81).omega_e_rad_s);
-  grid.precompute(we, 2);
-  EXPECT_EQ(grid.section_solves(), 40L * static_cast<long>(grid.stations().size()));
-  for (double chi : {180.0, 90.0})
-    for (double r : {0.45, 1.15, 2.05}) {
-      const ConditionResult a = direct.solve(U, chi, omega_of(r)), b = grid.solve(U, chi, omega_of(r));
-      ASSERT_TRUE(a.solved && b.solved);
-      Vector5cd na = a.motion_hull, nb = b.motion_hull;
-      for (int j = 2; j < 5; ++j) na(j) /= a.wave_number_1_m, nb(j) /= b.wave_number_1_m;
-      const double scale = na.cwiseAbs().maxCoeff();
-      for (int j = 0; j < 5; ++j)
-        EXPECT_NEAR(std::abs(nb(j)), std::abs(na(j)), 1e-4 * scale) << "chi " << chi << " lambda/L " << r << " mode " << j;
-    }
+  for (int points : {40, SeakeepingProblem{}.frequency_grid}) {
+    SeakeepingSolver grid = sr108().solver(10.0, points);
+    grid.precompute(we, 2);
+    EXPECT_EQ(grid.section_solves(), static_cast<long>(points) * static_cast<long>(grid.stations().size()));
+    double worst = 0;
+    for (double chi : {180.0, 90.0})
+      for (double r : {0.45, 1.15, 2.05}) {
+        const ConditionResult a = direct.solve(U, chi, omega_of(r)), b = grid.solve(U, chi, omega_of(r));
+        ASSERT_TRUE(a.solved && b.solved);
+        Vector5cd na = a.motion_hull, nb = b.motion_hull;
+        for (int j = 2; j < 5; ++j) na(j) /= a.wave_number_1_m, nb(j) /= b.wave_number_1_m;
+        const double scale = na.cwiseAbs().maxCoeff();
+        for (int j = 0; j < 5; ++j) {
+          EXPECT_NEAR(std::abs(nb(j)), std::abs(na(j)), 1e-4 * scale)
+              << points << " points, chi " << chi << " lambda/L " << r << " mode " << j;
+          worst = std::max(worst, std::abs(std::abs(nb(j)) - std::abs(na(j))) / scale);
+        }
+      }
+    std::printf("[ worst ] %d-point grid: %.2e of the largest response\n", points, worst);
+  }
 }
 
 }  // namespace
