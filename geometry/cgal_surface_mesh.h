@@ -4,7 +4,6 @@
 /// INTERNAL: included only by the two CGAL translation units (mesh_check.cpp, slicing.cpp).
 /// The TriangleMesh -> CGAL::Surface_mesh conversion they share.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Surface_mesh.h>
 
 #include "geometry/triangle_mesh.h"
@@ -14,21 +13,26 @@ namespace driftstrip::cgal {
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using SurfaceMesh = CGAL::Surface_mesh<Kernel::Point_3>;
 
-/// Build a Surface_mesh from a welded, manifold, consistently oriented triangle mesh.
+/// Build a Surface_mesh from a welded, manifold, consistently oriented triangle mesh, face by face with
+/// Surface_mesh::add_face (the halfedge construction that CGAL's polygon_soup_to_polygon_mesh runs too),
+/// which refuses a face that would give an edge a third face, run an edge twice in the same direction or
+/// leave a vertex that is not a single fan: so the soup needs no separate validation pass (that pass,
+/// with its std::set of edges, was a third of the slicer's set-up).
 /// @param[in] m triangle mesh
 /// @param[out] out the surface mesh (cleared first)
-/// @return false if the triangles do not form a polygon mesh (non-manifold or pinched vertices)
+/// @return false if the triangles do not form a polygon mesh (non-manifold or pinched vertices,
+///         inconsistent orientation, degenerate faces)
 inline bool to_surface_mesh(const TriangleMesh& m, SurfaceMesh& out) {
-  std::vector<Kernel::Point_3> points;
-  points.reserve(m.vertices.size());
-  for (const auto& v : m.vertices) points.emplace_back(v.x(), v.y(), v.z());
-  std::vector<std::vector<std::size_t>> polygons;
-  polygons.reserve(m.faces.size());
-  for (const auto& f : m.faces) polygons.push_back({std::size_t(f[0]), std::size_t(f[1]), std::size_t(f[2])});
-  namespace PMP = CGAL::Polygon_mesh_processing;
-  if (!PMP::is_polygon_soup_a_polygon_mesh(polygons)) return false;
   out.clear();
-  PMP::polygon_soup_to_polygon_mesh(points, polygons, out);
+  out.reserve(static_cast<SurfaceMesh::size_type>(m.vertices.size()), static_cast<SurfaceMesh::size_type>(3 * m.faces.size() / 2),
+              static_cast<SurfaceMesh::size_type>(m.faces.size()));
+  std::vector<SurfaceMesh::Vertex_index> v;
+  v.reserve(m.vertices.size());
+  for (const auto& p : m.vertices) v.push_back(out.add_vertex(Kernel::Point_3(p.x(), p.y(), p.z())));
+  for (const auto& f : m.faces) {
+    if (f[0] == f[1] || f[1] == f[2] || f[0] == f[2]) return false;
+    if (out.add_face(v[f[0]], v[f[1]], v[f[2]]) == SurfaceMesh::null_face()) return false;
+  }
   return true;
 }
 

@@ -31,6 +31,16 @@ TEST(MeshCheck, InvertedNormalsAreRepairedOrRefused) {
   EXPECT_FALSE(check_mesh(m2, opt).errors.empty());
 }
 
+TEST(MeshCheck, PinchedVertexIsWarnedAndTheSelfIntersectionTestSkipped) {
+  TriangleMesh m = testing::pinched_boxes();
+  const MeshReport r = check_mesh(m);
+  EXPECT_EQ(r.non_manifold_edges, 0);
+  EXPECT_EQ(r.self_intersections, -1);
+  bool warned = false;
+  for (const auto& w : r.warnings) warned = warned || w.find("pinched") != std::string::npos;
+  EXPECT_TRUE(warned);
+}
+
 TEST(MeshCheck, DefectsAreNamed) {
   TriangleMesh m = testing::box_mesh(4, 2, 1);
   m.faces.push_back(m.faces[0]);  // duplicated face -> also non-manifold edges

@@ -138,6 +138,19 @@ TEST(Slicing, RefusesBadArguments) {
   EXPECT_THROW(cut(sr108(), 0, 24, 0.0), InputError);   // at the keel
 }
 
+TEST(Slicing, RefusesAPinchedMesh) {
+  // No halfedge mesh holds a vertex with two fans: the slicer must say so, not build a broken mesh.
+  SlicingOptions o;
+  o.stations = 4;
+  o.waterline_z_m = 0.5;
+  try {
+    slice_hull(testing::pinched_boxes(), o);
+    ADD_FAILURE() << "no error for a pinched mesh";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("not a manifold surface"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Slicing, SeparatePiecesAreKept) {
   // Two boxes side by side (a catamaran) give two pieces per station, ordered starboard to port.
   TriangleMesh cat = testing::box_mesh(10, 2, 2, 1, -5);

@@ -33,6 +33,22 @@ inline TriangleMesh box_mesh(double L, double B, double D, int n = 1, double x0 
   return m;
 }
 
+/// Two 2 x 1 x 1 boxes touching at one corner (the first's highest, the second's lowest), welded: every
+/// edge has two faces of opposite direction, but the shared vertex carries two separate fans, which no
+/// halfedge mesh can hold (a "pinched" vertex).
+inline TriangleMesh pinched_boxes() {
+  TriangleMesh m = box_mesh(2, 1, 1);
+  const TriangleMesh b = box_mesh(2, 1, 1);
+  const int n = static_cast<int>(m.vertices.size());
+  Eigen::Vector3d lo = b.vertices[0], hi = m.vertices[0];
+  for (const auto& v : b.vertices) lo = lo.cwiseMin(v);
+  for (const auto& v : m.vertices) hi = hi.cwiseMax(v);
+  for (const auto& v : b.vertices) m.vertices.push_back(v + (hi - lo));
+  for (const auto& f : b.faces) m.faces.push_back({f[0] + n, f[1] + n, f[2] + n});
+  weld_vertices(m);
+  return m;
+}
+
 inline std::string source_path(const std::string& rel) { return std::string(DRIFTSTRIP_SOURCE_DIR) + "/" + rel; }
 inline std::string shared_path(const std::string& rel) { return std::string(DRIFTSTRIP_SHARED_DIR) + "/" + rel; }
 
