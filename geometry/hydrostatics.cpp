@@ -2,7 +2,6 @@
 #include "geometry/hydrostatics.h"
 
 #include <cmath>
-#include <map>
 #include <sstream>
 #include <utility>
 
@@ -88,18 +87,18 @@ Hydrostatics compute_hydrostatics(const TriangleMesh& mesh, double zw, const Hyd
     throw InputError("the waterline z = " + std::to_string(zw) + " m is at or above the top of the hull (z = " +
                      std::to_string(bb[1].z()) + " m): the draft is above the deck");
   // An opening below the waterline lets water in: the volume integral would be meaningless.
-  std::map<std::pair<int, int>, int> edge_count;
-  for (const auto& f : mesh.faces)
-    for (int i = 0; i < 3; ++i) {
-      int a = f[i], b = f[(i + 1) % 3];
-      if (a > b) std::swap(a, b);
-      ++edge_count[{a, b}];
+  // A border edge is an edge used by one face only.
+  const std::vector<EdgeUse> uses = sorted_edge_uses(mesh);
+  for (std::size_t i = 0; i < uses.size();) {
+    std::size_t j = i + 1;
+    while (j < uses.size() && uses[j].a == uses[i].a && uses[j].b == uses[i].b) ++j;
+    const Eigen::Vector3d &pa = mesh.vertices[uses[i].a], &pb = mesh.vertices[uses[i].b];
+    if (j - i == 1 && std::min(pa.z(), pb.z()) < zw) {
+      throw InputError("the hull has an opening below the waterline: border edge from " + fmt3(pa) + " to " + fmt3(pb) +
+                       "; close the hole (run 'driftstrip check' for the list of border edges)");
     }
-  for (const auto& [e, c] : edge_count)
-    if (c == 1 && std::min(mesh.vertices[e.first].z(), mesh.vertices[e.second].z()) < zw) {
-      throw InputError("the hull has an opening below the waterline: border edge from " + fmt3(mesh.vertices[e.first]) + " to " +
-                       fmt3(mesh.vertices[e.second]) + "; close the hole (run 'driftstrip check' for the list of border edges)");
-    }
+    i = j;
+  }
 
   Moments m;
   double xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;

@@ -43,13 +43,6 @@ MeshReport check_mesh(TriangleMesh& mesh, const MeshCheckOptions& opt) {
   const double size = (r.bounding_box[1] - r.bounding_box[0]).norm();
 
   // Edge topology from the soup: how many faces use each undirected edge, and in which direction.
-  // Sorted arrays instead of node-based maps: a 1M-triangle hull has 1.5M edges.
-  struct HalfEdgeKey {
-    int a, b;      // a < b
-    bool forward;  // the face runs a -> b
-  };
-  std::vector<HalfEdgeKey> half_edges;
-  half_edges.reserve(3 * mesh.faces.size());
   std::vector<std::array<int, 3>> face_keys;
   face_keys.reserve(mesh.faces.size());
   std::vector<int> parent(mesh.vertices.size());
@@ -60,19 +53,12 @@ MeshReport check_mesh(TriangleMesh& mesh, const MeshCheckOptions& opt) {
     std::sort(key.begin(), key.end());
     face_keys.push_back(key);
     if (face_area_vector(mesh, f).norm() <= 1e-12 * size * size) ++r.degenerate_faces;
-    for (int i = 0; i < 3; ++i) {
-      int a = t[i], b = t[(i + 1) % 3];
-      const bool fwd = a < b;
-      if (!fwd) std::swap(a, b);
-      half_edges.push_back({a, b, fwd});
-      parent[find_root(parent, a)] = find_root(parent, b);
-    }
+    for (int i = 0; i < 3; ++i) parent[find_root(parent, t[i])] = find_root(parent, t[(i + 1) % 3]);
   }
   std::sort(face_keys.begin(), face_keys.end());
   for (std::size_t i = 1; i < face_keys.size(); ++i)
     if (face_keys[i] == face_keys[i - 1]) ++r.duplicate_faces;
-  std::sort(half_edges.begin(), half_edges.end(),
-            [](const HalfEdgeKey& x, const HalfEdgeKey& y) { return x.a != y.a ? x.a < y.a : x.b < y.b; });
+  const std::vector<EdgeUse> half_edges = sorted_edge_uses(mesh);
   r.border_z_min_m = INFINITY;
   for (std::size_t i = 0; i < half_edges.size();) {
     std::size_t j = i;

@@ -97,6 +97,28 @@ int weld_vertices(TriangleMesh& mesh) {
   return dropped;
 }
 
+std::vector<EdgeUse> sorted_edge_uses(const TriangleMesh& mesh) {
+  // Counting sort by the smaller vertex a (O(faces + vertices); a comparison sort of 3 #faces entries with
+  // every key twice was most of the hydrostatics' time), then each bucket (a handful of edges) by b.
+  const std::size_t nv = mesh.vertices.size();
+  std::vector<std::size_t> start(nv + 1, 0);
+  for (const auto& t : mesh.faces)
+    for (int i = 0; i < 3; ++i) ++start[static_cast<std::size_t>(std::min(t[i], t[(i + 1) % 3])) + 1];
+  for (std::size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
+  std::vector<EdgeUse> uses(3 * mesh.faces.size());
+  std::vector<std::size_t> next(start.begin(), start.end() - 1);
+  for (const auto& t : mesh.faces)
+    for (int i = 0; i < 3; ++i) {
+      const int a = t[i], b = t[(i + 1) % 3];
+      const EdgeUse e = a < b ? EdgeUse{a, b, true} : EdgeUse{b, a, false};
+      uses[next[static_cast<std::size_t>(e.a)]++] = e;
+    }
+  for (std::size_t v = 0; v < nv; ++v)
+    std::sort(uses.begin() + static_cast<std::ptrdiff_t>(start[v]), uses.begin() + static_cast<std::ptrdiff_t>(start[v + 1]),
+              [](const EdgeUse& x, const EdgeUse& y) { return x.b < y.b; });
+  return uses;
+}
+
 std::array<Eigen::Vector3d, 2> bounding_box(const TriangleMesh& mesh) {
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = Eigen::Vector3d::Constant(-INFINITY);
   for (const auto& v : mesh.vertices) {

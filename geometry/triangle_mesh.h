@@ -55,6 +55,19 @@ void apply_frame(TriangleMesh& mesh, const MeshFrame& frame);
 /// @return number of faces removed because two of their corners coincide
 int weld_vertices(TriangleMesh& mesh);
 
+/// One use of an undirected edge by a face: vertices a < b, and whether the face runs it a -> b.
+struct EdgeUse {
+  int a, b;
+  bool forward;
+};
+
+/// Every edge of every face, sorted by (a, b), so that the uses of one edge are adjacent (a sorted array
+/// instead of a node-based map: a 1M-triangle hull has 3M uses). A closed, consistently oriented mesh has
+/// each edge twice, once forward; a border edge appears once.
+/// @param[in] mesh  triangle mesh.
+/// @return 3 #faces edge uses.
+std::vector<EdgeUse> sorted_edge_uses(const TriangleMesh& mesh);
+
 /// Axis-aligned bounding box. @param[in] mesh non-empty mesh. @return {min, max}.
 std::array<Eigen::Vector3d, 2> bounding_box(const TriangleMesh& mesh);
 

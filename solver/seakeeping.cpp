@@ -91,8 +91,13 @@ SeakeepingSolver::SeakeepingSolver(SeakeepingProblem problem) : p_(std::move(pro
 const std::vector<RadiationSolution>& SeakeepingSolver::sections_at(double omega_e) {
   auto it = cache_.find(omega_e);
   if (it != cache_.end()) return it->second;
-  if (grid_.size() >= 4 && omega_e >= grid_.front() && omega_e <= grid_.back())
-    return cache_.emplace(omega_e, interpolate(omega_e)).first->second;
+  if (grid_.size() >= 4 && omega_e >= grid_.front() && omega_e <= grid_.back()) {
+    if (interpolated_at_ != omega_e) {
+      interpolate(omega_e, interpolated_);
+      interpolated_at_ = omega_e;
+    }
+    return interpolated_;
+  }
   auto sol = solve_stations(stations_, omega_e, p_.bem);
   section_solves_ += static_cast<long>(stations_.size());
   return cache_.emplace(omega_e, std::move(sol)).first->second;
@@ -167,7 +172,7 @@ void SeakeepingSolver::solve_into_cache(const std::vector<double>& omegas, int t
   }
 }
 
-std::vector<RadiationSolution> SeakeepingSolver::interpolate(double w) const {
+void SeakeepingSolver::interpolate(double w, std::vector<RadiationSolution>& out) const {
   // 4-point Lagrange interpolation in omega on the graded grid (3rd order; the grid spans every
   // requested frequency). The potentials are interpolated and a, b recomputed from them at w
   // exactly as the BEM does (a = rho Re T, b = -rho w Im T, T_kj = -sum psi_j n_k ds in the
@@ -183,8 +188,7 @@ std::vector<RadiationSolution> SeakeepingSolver::interpolate(double w) const {
     for (int b = 0; b < 4; ++b)
       if (b != a) wt[a] *= (w - grid_[i0 + b]) / (grid_[i0 + a] - grid_[i0 + b]);
   }
-  std::vector<RadiationSolution> out;
-  out.reserve(stations_.size());
+  out.resize(stations_.size());
   for (std::size_t k = 0; k < stations_.size(); ++k) {
     const RadiationSolution& g0 = cache_.at(grid_[i0])[k];
     const RadiationSolution& g1 = cache_.at(grid_[i0 + 1])[k];
@@ -192,7 +196,7 @@ std::vector<RadiationSolution> SeakeepingSolver::interpolate(double w) const {
     const RadiationSolution& g3 = cache_.at(grid_[i0 + 3])[k];
     // Geometry from the first grid solution; potentials and Kochin functions interpolated in one pass each
     // (the same sums, in the same order, as accumulating them from zero).
-    RadiationSolution r;
+    RadiationSolution& r = out[k];
     r.omega_rad_s = w;
     r.wave_number_1_m = w * w / p_.bem.g_m_s2;
     r.panels = g0.panels;
@@ -211,9 +215,7 @@ std::vector<RadiationSolution> SeakeepingSolver::interpolate(double w) const {
     r.damping = -p_.bem.rho_kg_m3 * w * T.imag();
     r.wave_amplitude_plus = r.wave_number_1_m * r.kochin_plus.cwiseAbs();
     r.wave_amplitude_minus = r.wave_number_1_m * r.kochin_minus.cwiseAbs();
-    out.push_back(std::move(r));
   }
-  return out;
 }
 
 StripCoefficients SeakeepingSolver::coefficients(double omega_e, double speed) {

@@ -110,16 +110,21 @@ class SeakeepingSolver {
   const Matrix5d& restoring_matrix() const { return restoring_; }
 
  private:
+  /// Section solutions at omega_e: cached direct or grid solves, or the interpolation at omega_e, which
+  /// lives in a scratch vector reused by the next interpolating call (the reference is valid until then).
   const std::vector<RadiationSolution>& sections_at(double omega_e);
   /// Solve all stations at each frequency (threads as in precompute) into the cache.
   void solve_into_cache(const std::vector<double>& omegas, int threads, const std::function<bool()>& cancel);
-  /// Interpolated solutions at omega_e from the frequency grid (4-point Lagrange in omega).
-  std::vector<RadiationSolution> interpolate(double omega_e) const;
+  /// Interpolated solutions at omega_e from the frequency grid (4-point Lagrange in omega), written into
+  /// out (one per station), reusing its storage.
+  void interpolate(double omega_e, std::vector<RadiationSolution>& out) const;
   std::vector<double> grid_;  ///< sorted grid frequencies (empty: no grid)
   SeakeepingProblem p_;
   std::vector<StripStation> stations_;
   Matrix5d mass_, restoring_;
-  std::map<double, std::vector<RadiationSolution>> cache_;
+  std::map<double, std::vector<RadiationSolution>> cache_;  ///< solved frequencies (grid or direct)
+  std::vector<RadiationSolution> interpolated_;             ///< scratch of the last interpolation
+  double interpolated_at_ = -1.0;                           ///< its omega_e (< 0: none)
   long section_solves_ = 0;
 };
 
