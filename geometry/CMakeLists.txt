@@ -9,6 +9,7 @@ add_library(geometry_core STATIC
   atomic_file.cpp
   mesh_writers.cpp
   offset_table.cpp
+  segment_sweep.cpp
   svg.cpp
 )
 target_include_directories(geometry_core PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "geometry/offset_table.h"
 
+#include "geometry/segment_sweep.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -98,9 +100,14 @@ void validate_piece(const SectionPiece& p, const std::string& where) {
     if (!(p.points.front().x() < p.points.back().x()))
       throw InputError(where + ": the contour must run from the starboard waterline (smaller y) to the port waterline");
   }
-  // Self-intersection: O(n^2) over non-adjacent segments, cheap for section contours.
+  // Self-intersection of non-adjacent segments: the y-overlap sweep finds whether any pair crosses; only
+  // then the pairs are run in order, to name the first one.
   const std::size_t m = p.submerged ? n : n - 1;
-  for (std::size_t i = 0; i < m; ++i)
+  auto adjacent = [&](std::size_t i, std::size_t j) { return j == i + 1 || (p.submerged && i == 0 && j == m - 1); };
+  const bool crossing = any_segment_pair(p.points, m, 0.0, [&](std::size_t i, std::size_t j) {
+    return !adjacent(i, j) && segments_cross(p.points[i], p.points[(i + 1) % n], p.points[j], p.points[(j + 1) % n]);
+  });
+  for (std::size_t i = 0; crossing && i < m; ++i)
     for (std::size_t j = i + 2; j < m; ++j) {
       if (p.submerged && i == 0 && j == m - 1) continue;
       if (segments_cross(p.points[i], p.points[(i + 1) % n], p.points[j], p.points[(j + 1) % n]))

@@ -3,6 +3,7 @@
 #include "solver/section_bem.h"
 
 #include "solver/green2d.h"
+#include "geometry/segment_sweep.h"
 #include "solver/detail/exp_moments.h"
 #include "solver/detail/panel_rows.h"
 #include "solver/detail/dense_kernels.h"
@@ -69,35 +70,19 @@ std::pair<Vector2d, Vector2d> closed_segment(const std::vector<Vector2d>& P, std
   return {P[i], P[(i + 1) % P.size()]};
 }
 
-/// True if two non-adjacent segments of the closed polygon P (closed_segment) intersect or touch: a sweep
-/// over the segments sorted by their lowest y, testing only pairs whose y ranges overlap (O(n log n) for
-/// the usual contours instead of all n^2/2 pairs; the caller then names the first pair by the full loop).
+/// True if two non-adjacent segments of the closed polygon P (closed_segment) intersect or touch, by the
+/// y-overlap sweep (geometry/segment_sweep.h); the caller then names the first pair by the full loop.
 /// @param[in] P    polygon points (contour and its closing lid).
 /// @param[in] tol  touching tolerance.
 /// @return whether any such pair exists.
 bool any_non_adjacent_intersection(const std::vector<Vector2d>& P, double tol) {
   const std::size_t ns = P.size();
-  std::vector<std::size_t> order(ns);
-  std::vector<double> lo(ns), hi(ns);
-  for (std::size_t k = 0; k < ns; ++k) {
-    const auto [a, b] = closed_segment(P, k);
-    lo[k] = std::min(a.x(), b.x()) - tol;
-    hi[k] = std::max(a.x(), b.x()) + tol;
-    order[k] = k;
-  }
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return lo[a] < lo[b]; });
-  for (std::size_t u = 0; u < ns; ++u) {
-    const std::size_t i = order[u];
-    for (std::size_t v = u + 1; v < ns && lo[order[v]] <= hi[i]; ++v) {
-      const std::size_t j = order[v];
-      const std::size_t a = std::min(i, j), b = std::max(i, j);
-      if (b == a + 1 || (a == 0 && b == ns - 1)) continue;  // adjacent (the fold-back test handles those)
-      const auto [p0, p1] = closed_segment(P, a);
-      const auto [q0, q1] = closed_segment(P, b);
-      if (segments_intersect(p0, p1, q0, q1, tol)) return true;
-    }
-  }
-  return false;
+  return any_segment_pair(P, ns, tol, [&](std::size_t a, std::size_t b) {
+    if (b == a + 1 || (a == 0 && b == ns - 1)) return false;  // adjacent (the fold-back test handles those)
+    const auto [p0, p1] = closed_segment(P, a);
+    const auto [q0, q1] = closed_segment(P, b);
+    return segments_intersect(p0, p1, q0, q1, tol);
+  });
 }
 
 // ------------------------------------------------------------------------------------------------------

@@ -84,6 +84,29 @@ TEST(OffsetTable, MalformedFilesNameTheLine) {
   EXPECT_FALSE(error_of("").empty());
 }
 
+TEST(OffsetTable, SelfCrossingContoursNameTheFirstPair) {
+  // A wetted contour whose segments 1 and 3 cross (a figure of eight down to the keel), and a submerged
+  // bow-tie whose segments 1 and 3 cross; a convex contour passes.
+  auto message = [](const SectionPiece& p) {
+    try {
+      validate_piece(p, "here");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  SectionPiece eight;
+  eight.points = {{-1, 0}, {1, -1}, {-1, -1}, {1, 0}};
+  EXPECT_EQ(message(eight), "here: the contour crosses itself (segments 1 and 3)");
+  SectionPiece bowtie;
+  bowtie.submerged = true;
+  bowtie.points = {{-1, -1}, {1, -2}, {1, -1}, {-1, -2}};
+  EXPECT_EQ(message(bowtie), "here: the contour crosses itself (segments 1 and 3)");
+  SectionPiece u;
+  u.points = {{-1, 0}, {-1, -1}, {0, -1.2}, {1, -1}, {1, 0}};
+  EXPECT_EQ(message(u), "");
+}
+
 TEST(OffsetTable, CsvAndPdstripAndTable) {
   const OffsetTable t = sr108_table(10.0);
   const std::string csv = offset_table_to_csv(t);
