@@ -22,5 +22,6 @@ if(DRIFTSTRIP_COMPILER_HAS_AVX2 AND CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD
   target_sources(solver PRIVATE detail/green_kernels_avx2.cpp)
   set_source_files_properties(detail/green_kernels_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
   target_compile_definitions(solver PUBLIC DRIFTSTRIP_HAVE_AVX2_KERNELS=1)  # public: dense_kernels.h is inline
+  target_link_libraries(solver PRIVATE mvec)  # glibc's vector exp/sin/cos (libc6-dev)
 endif()
 target_link_libraries(solver PUBLIC geometry_core Eigen3::Eigen Threads::Threads)

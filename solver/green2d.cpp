@@ -260,6 +260,22 @@ PolylineFrames make_frames(const std::vector<Eigen::Vector2d>& nodes, const std:
   return pf;
 }
 
+void complex_exp(int n, const double* a, const double* b, double* re, double* im, KernelIsa isa) {
+#ifdef DRIFTSTRIP_HAVE_AVX2_KERNELS
+  if (isa == KernelIsa::kAvx2) {
+    avx2::complex_exp(n, a, b, re, im);
+    return;
+  }
+#else
+  (void)isa;
+#endif
+  for (int k = 0; k < n; ++k) {
+    const double e = std::exp(a[k]);
+    re[k] = e * std::cos(b[k]);
+    im[k] = e * std::sin(b[k]);
+  }
+}
+
 PolylineWave make_wave(const PolylineFrames& f, double K) {
   PolylineWave w;
   w.K = K;

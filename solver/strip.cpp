@@ -78,6 +78,8 @@
 #include "solver/strip.h"
 
 #include "solver/detail/exp_moments.h"
+#include "solver/detail/panel_rows.h"
+#include "solver/kernel_isa.h"
 
 #include "solver/station_hydrostatics.h"
 
@@ -270,26 +272,43 @@ PreparedHull prepare(const std::vector<StripStation>& stations, const std::vecto
 /// is (t_z, -t_y) for the contour direction t, starboard -> keel -> port, and n4 = y n_z - z n_y is
 /// n4(start) - s along it).
 /// @param[in] g section @param[in] k wave number @param[in] sin_chi sin of the heading
+/// e^{k z - i k y sin chi} at the points (y, z): the incident-wave factor of the sectional integrals, by
+/// detail::complex_exp (vector exp/sin/cos where the CPU has AVX2).
+/// @param[in]  pts      points (y, z).
+/// @param[in]  k        wave number.
+/// @param[in]  sin_chi  sin of the heading.
+/// @param[out] out      one factor per point.
+void wave_factors(const std::vector<Eigen::Vector2d>& pts, double k, double sin_chi, std::vector<Complex>& out) {
+  const int n = static_cast<int>(pts.size());
+  std::vector<double> buf(4 * static_cast<std::size_t>(n));
+  double *a = buf.data(), *b = a + n, *re = b + n, *im = re + n;
+  for (int i = 0; i < n; ++i) {
+    a[i] = k * pts[static_cast<std::size_t>(i)].y();
+    b[i] = -k * pts[static_cast<std::size_t>(i)].x() * sin_chi;
+  }
+  detail::complex_exp(n, a, b, re, im, resolve_isa(KernelIsa::kAutomatic));
+  out.resize(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) out[static_cast<std::size_t>(i)] = Complex(re[i], im[i]);
+}
+
 Eigen::Vector3cd froude_krylov_contour_integral(const SectionGeometry& g, double k, double sin_chi) {
   Eigen::Vector3cd s = Eigen::Vector3cd::Zero();
-  auto wave = [&](const Eigen::Vector2d& q) { return std::exp(Complex(k * q.y(), -k * q.x() * sin_chi)); };
+  std::vector<Complex> e;
   for (const auto& piece : g.pieces) {
-    const std::size_t segments = piece.points.size() - (piece.closed ? 0 : 1);
-    Complex e0 = wave(piece.points[0]);  // the exponential at the segment's start, carried over to the next
+    const std::size_t np = piece.points.size();
+    const std::size_t segments = np - (piece.closed ? 0 : 1);
+    wave_factors(piece.points, k, sin_chi, e);  // at the nodes; segment i runs from node i to node i + 1
     for (std::size_t i = 0; i < segments; ++i) {
-      const Eigen::Vector2d p0 = piece.points[i], p1 = piece.points[(i + 1) % piece.points.size()];
-      const Complex e1 = wave(p1);
+      const Eigen::Vector2d p0 = piece.points[i], p1 = piece.points[(i + 1) % np];
       const Eigen::Vector2d d = p1 - p0;
       const double len = d.norm();
-      if (len > 0.0) {
-        const Eigen::Vector2d t = d / len, n(t.y(), -t.x());
-        Complex i0, i1;
-        detail::exp_moments_from_ends(e0, e1, Complex(k * d.y(), -k * d.x() * sin_chi), len, i0, i1);
-        s(0) += n.x() * i0;
-        s(1) += n.y() * i0;
-        s(2) += (p0.x() * n.y() - p0.y() * n.x()) * i0 - i1;
-      }
-      e0 = e1;
+      if (len == 0.0) continue;
+      const Eigen::Vector2d t = d / len, n(t.y(), -t.x());
+      Complex i0, i1;
+      detail::exp_moments_from_ends(e[i], e[(i + 1) % np], Complex(k * d.y(), -k * d.x() * sin_chi), len, i0, i1);
+      s(0) += n.x() * i0;
+      s(1) += n.y() * i0;
+      s(2) += (p0.x() * n.y() - p0.y() * n.x()) * i0 - i1;
     }
   }
   return s;
@@ -301,10 +320,13 @@ Eigen::Vector3cd froude_krylov_contour_integral(const SectionGeometry& g, double
 Eigen::Vector3cd diffraction_contour_integral(const PreparedSection& s, double k, double sin_chi) {
   Eigen::Vector3cd sum = Eigen::Vector3cd::Zero();
   const auto& panels = *s.panels;
+  std::vector<Eigen::Vector2d> mid(panels.size());
+  for (std::size_t p = 0; p < panels.size(); ++p) mid[p] = panels[p].midpoint;
+  std::vector<Complex> e;
+  wave_factors(mid, k, sin_chi, e);
   for (std::size_t p = 0; p < panels.size(); ++p) {
     const Panel& pn = panels[p];
-    const Complex weight = (kI * pn.normal.y() + pn.normal.x() * sin_chi) *
-                           std::exp(Complex(k * pn.midpoint.y(), -k * pn.midpoint.x() * sin_chi)) * pn.length;
+    const Complex weight = (kI * pn.normal.y() + pn.normal.x() * sin_chi) * e[p] * pn.length;
     for (int c = 0; c < 3; ++c) sum(c) += (*s.potential)(static_cast<Eigen::Index>(p), c) * weight;
   }
   return s.roll_shift.cast<Complex>() * sum;  // Int psi' P^T ... = P Int psi' ...

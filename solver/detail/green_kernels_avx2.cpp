@@ -12,6 +12,11 @@
 
 #include <immintrin.h>
 
+// glibc's vector math library (libmvec, part of libc6): 4-lane AVX2 exp, sin and cos, < 4 ulp.
+extern "C" __m256d _ZGVdN4v_exp(__m256d x);
+extern "C" __m256d _ZGVdN4v_sin(__m256d x);
+extern "C" __m256d _ZGVdN4v_cos(__m256d x);
+
 namespace driftstrip {
 namespace detail {
 namespace avx2 {
@@ -536,6 +541,15 @@ bool cholesky(int n, double* Gr, double* Gi, double* inv_diag) {
   }
   if (j < n && !factor_column(n, j, Gr, Gi, inv_diag)) return false;
   return true;
+}
+
+void complex_exp(int n, const double* a, const double* b, double* re, double* im) {
+  for (int k = 0; k < n; k += kW) {
+    const int c = n - k < kW ? n - k : kW;
+    const v4 e = _ZGVdN4v_exp(load_n(a + k, c)), y = load_n(b + k, c);
+    store_n(re + k, e * _ZGVdN4v_cos(y), c);
+    store_n(im + k, e * _ZGVdN4v_sin(y), c);
+  }
 }
 
 }  // namespace avx2

@@ -97,6 +97,9 @@ void cholesky_solve(int n, int r, const double* Lr, const double* Li, const doub
 /// @return false if G is not numerically positive definite.
 bool cholesky(int n, double* Gr, double* Gi, double* inv_diag);
 
+/// e^{a + i b} for n numbers (libmvec exp, sin, cos).
+void complex_exp(int n, const double* a, const double* b, double* re, double* im);
+
 }  // namespace avx2
 }  // namespace detail
 }  // namespace driftstrip

@@ -66,6 +66,13 @@ struct PolylineWave {
 /// @return the per-frequency data.
 PolylineWave make_wave(const PolylineFrames& f, double K);
 
+/// e^{a_k + i b_k} for k < n, by the vector kernel when isa is kAvx2 (libmvec, < 4 ulp), else std::exp.
+/// @param[in]  n       count.
+/// @param[in]  a, b    real and imaginary parts of the exponents.
+/// @param[out] re, im  the exponentials.
+/// @param[in]  isa     resolved instruction set.
+void complex_exp(int n, const double* a, const double* b, double* re, double* im, KernelIsa isa);
+
 /// Geometry stage for field point p.
 /// @param[in]  f            frames.
 /// @param[in]  p            field point, z <= 0, not on a node.

@@ -9,6 +9,7 @@
 //  * the closed-form panel integrals (straight segments as in Frank 1967, NSRDC Rep. 2375; E1-based wave
 //    part) against adaptive Gauss-Legendre quadrature of the point values.
 #include "solver/green2d.h"
+#include "solver/detail/panel_rows.h"
 
 #include <gtest/gtest.h>
 
@@ -17,6 +18,7 @@
 #include <complex>
 #include <cstdio>
 #include <functional>
+#include <vector>
 
 namespace driftstrip {
 namespace {
@@ -281,6 +283,28 @@ TEST(Green2d, DoubleLayerOfClosedPolygonIsTwoPi) {
   EXPECT_LT(std::abs(total(Vector2d(0.05, -3.02), -1) - 2.0 * kPi), 1e-12);
   EXPECT_LT(std::abs(total(0.5 * (poly[3] + poly[4]), 3) - kPi), 1e-12);
   EXPECT_LT(std::abs(total(Vector2d(0.5, -3.0), -1)), 1e-12);
+}
+
+TEST(Green2d, ComplexExpKernelsAgree) {
+  // detail::complex_exp: the AVX2 path (libmvec exp/sin/cos, < 4 ulp each) against std::exp, cos and sin
+  // over the exponents the strip integrals meet (k z from -30 to 0, k y sin chi within +-40), with a tail
+  // of 3 (n = 1003, not a multiple of the lane width).
+  const int n = 1003;
+  std::vector<double> a(n), b(n), r1(n), i1(n), r2(n), i2(n);
+  for (int k = 0; k < n; ++k) {
+    a[k] = -30.0 * k / (n - 1);
+    b[k] = 40.0 * std::sin(0.37 * k);
+  }
+  detail::complex_exp(n, a.data(), b.data(), r1.data(), i1.data(), KernelIsa::kScalar);
+  detail::complex_exp(n, a.data(), b.data(), r2.data(), i2.data(), resolve_isa(KernelIsa::kAvx2));
+  double worst = 0;
+  for (int k = 0; k < n; ++k) {
+    const double mag = std::exp(a[k]);
+    worst = std::max(worst, std::hypot(r1[k] - r2[k], i1[k] - i2[k]) / mag);
+    EXPECT_NEAR(std::hypot(r1[k], i1[k]), mag, 1e-15 * mag) << k;
+  }
+  EXPECT_LT(worst, 2e-15);
+  std::printf("[ worst ] complex_exp kernels %.1e relative\n", worst);
 }
 
 }  // namespace
