@@ -282,13 +282,15 @@ PolylineWave make_wave(const PolylineFrames& f, double K) {
   w.log_K = std::log(K);
   w.c_len = 2.0 * (1.0 + std::log(K));
   const std::size_t m = f.nodes.size();
+  // e^{K zeta - i K xi} per node
+  std::vector<double> a(m), b(m);
+  for (std::size_t k = 0; k < m; ++k) {
+    a[k] = K * f.nodes[k].y();
+    b[k] = -K * f.nodes[k].x();
+  }
   w.src_re.resize(m);
   w.src_im.resize(m);
-  for (std::size_t k = 0; k < m; ++k) {
-    const double e = std::exp(K * f.nodes[k].y());
-    w.src_re[k] = e * std::cos(K * f.nodes[k].x());
-    w.src_im[k] = -e * std::sin(K * f.nodes[k].x());
-  }
+  complex_exp(static_cast<int>(m), a.data(), b.data(), w.src_re.data(), w.src_im.data(), f.isa);
   return w;
 }
 

@@ -175,13 +175,26 @@ struct PanelMoments {
 
 /// @param[in] panels  the panels.
 /// @param[in] K       wave number.
+/// @param[in] isa     resolved instruction set (detail::complex_exp).
 /// @return the moments of every panel.
-std::vector<PanelMoments> panel_moments(const std::vector<Panel>& panels, double K) {
-  std::vector<PanelMoments> m(panels.size());
-  for (std::size_t i = 0; i < panels.size(); ++i) {
+std::vector<PanelMoments> panel_moments(const std::vector<Panel>& panels, double K, KernelIsa isa) {
+  const std::size_t n = panels.size();
+  // e^{K zeta + i K xi} at both ends of every panel in one detail::complex_exp call
+  std::vector<double> buf(8 * n);
+  double *a = buf.data(), *b = a + 2 * n, *re = b + 2 * n, *im = re + 2 * n;
+  for (std::size_t i = 0; i < n; ++i) {
+    a[i] = K * panels[i].start.y();
+    b[i] = K * panels[i].start.x();
+    a[n + i] = K * panels[i].end.y();
+    b[n + i] = K * panels[i].end.x();
+  }
+  detail::complex_exp(static_cast<int>(2 * n), a, b, re, im, isa);
+  std::vector<PanelMoments> m(n);
+  for (std::size_t i = 0; i < n; ++i) {
     const Panel& p = panels[i];
-    const Vector2d t = (p.end - p.start) / p.length;
-    detail::exp_moments(cd(K * p.start.y(), K * p.start.x()), cd(K * t.y(), K * t.x()), p.length, m[i].I0[0], m[i].I1[0]);
+    const Vector2d d = p.end - p.start;
+    detail::exp_moments_from_ends(cd(re[i], im[i]), cd(re[n + i], im[n + i]), cd(K * d.y(), K * d.x()), p.length, m[i].I0[0],
+                                  m[i].I1[0]);
     // s = -1: the exponent is the conjugate, and so are its moments (L is real)
     m[i].I0[1] = std::conj(m[i].I0[0]);
     m[i].I1[1] = std::conj(m[i].I1[0]);
@@ -324,7 +337,7 @@ InternalSolution SectionSolver::Impl::solve(double omega, const std::vector<int>
   // Normal velocities: radiation n_j at midpoints (exact panel averages: n is constant on a panel and n_4 is
   // linear); diffraction -d(phi_0)/dn averaged exactly over each panel, with phi_0 = -i (g/omega)
   // e^{Kz + i s K y} (theory-notes §2.5), so d(phi_0)/dn = K (n_z + i s n_y) phi_0.
-  sol.moments = panel_moments(d.panels, K);
+  sol.moments = panel_moments(d.panels, K, frames.front().isa);
   sol.normal_velocity.resize(N, 3);
   SplitCols Vn;
   Vn.resize(N, nrhs);
