@@ -153,7 +153,7 @@ class TaylorTable {
     return {er + (d.real() * orr - d.imag() * oi), ei + (d.real() * oi + d.imag() * orr)};
   }
   /// @return the plain-data view for the vector kernels.
-  detail::KernelTaylorTable view() const { return {re_.data(), im_.data(), stride_, kCells}; }
+  detail::KernelTaylorTable view() const { return {re_.data(), im_.data(), count_.data(), stride_, kCells}; }
 
   /// e^z E1(z) at a centre by the method that is accurate there (the region split before the table): the
   /// power series in the wedges around the negative real axis where the continued fraction converges

@@ -200,10 +200,17 @@ inline void table_H(v4 V, v4 X, v4 use, const KernelTaylorTable& t, v4 lr, v4 li
   const v4 fv = vmin(_mm256_floor_pd(V), last), fx = vmin(_mm256_floor_pd(X), last);
   const v4 dr = (fv + half) - V, di = X - (fx + half);  // -Z - centre, centre = (-(fv + 1/2), fx + 1/2)
   const v4 cell = vand(use, fv * set1(t.cells_per_axis) + fx);
-  const __m128i base = _mm256_cvttpd_epi32(cell * set1(t.stride));
+  const __m128i ci = _mm256_cvttpd_epi32(cell);
+  const __m128i base = _mm_mullo_epi32(ci, _mm_set1_epi32(t.stride));
+  // terms: the longest cell among the lanes (rows are zero-padded), rounded up to whole (even, odd) pairs
+  alignas(16) int cnt[kW];
+  _mm_store_si128(reinterpret_cast<__m128i*>(cnt), _mm_i32gather_epi32(t.count, ci, 4));
+  int terms = 0;
+  for (int l = 0; l < kW; ++l) terms = cnt[l] > terms ? cnt[l] : terms;
+  terms += terms % 2;
   const v4 d2r = dr * dr - di * di, d2i = set1(2.0) * dr * di;
   v4 er = zero, ei = zero, odr = zero, odi = zero;
-  for (int k = t.stride - 2; k >= 0; k -= 2) {
+  for (int k = terms - 2; k >= 0; k -= 2) {
     const __m128i ie = _mm_add_epi32(base, _mm_set1_epi32(k)), io = _mm_add_epi32(base, _mm_set1_epi32(k + 1));
     const v4 aer = gather(t.re, ie), aei = gather(t.im, ie), aor = gather(t.re, io), aoi = gather(t.im, io);
     v4 tr = er * d2r - ei * d2i + aer;

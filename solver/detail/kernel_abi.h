@@ -24,6 +24,7 @@ struct KernelPolyline {
 /// coefficient k of cell c at c * stride + k (zero-padded), e^z E1(z) = sum_k a_k (z - centre)^k.
 struct KernelTaylorTable {
   const double *re = nullptr, *im = nullptr;
+  const int* count = nullptr;  ///< terms of cell c (<= stride; the rest of its row is zero)
   int stride = 0, cells_per_axis = 0;
 };
 
