@@ -84,6 +84,7 @@ SeakeepingSolver::SeakeepingSolver(SeakeepingProblem problem) : p_(std::move(pro
     if (!st.geometry.pieces.empty()) stations_.push_back(std::move(st));
   }
   if (stations_.size() < 2) throw std::invalid_argument("fewer than two stations have a wetted section");
+  strip_hull_ = std::make_unique<StripHull>(stations_);
   mass_ = rigid_body_mass_matrix(p_.mass_travel);
   restoring_ = hydrostatic_restoring(p_.hydro_travel, p_.mass_travel);
 }
@@ -252,7 +253,7 @@ ConditionResult SeakeepingSolver::solve(double speed, double heading_deg, double
   so.rho_kg_m3 = p_.bem.rho_kg_m3;
   so.g_m_s2 = p_.bem.g_m_s2;
   so.transom_terms = p_.transom_terms;
-  const StripCondition strip = strip_condition(stations_, sections, wave, so);
+  const StripCondition strip = strip_condition(*strip_hull_, sections, wave, so);
   const StripCoefficients& coef = strip.coefficients;
   const WaveExcitation& exc = strip.excitation;
   // The added (viscous) roll damping acts on the ship's own roll, about its x axis: it is a

@@ -6,8 +6,8 @@
 /// forces -> 5-DOF motions in the travel frame and, rotated, in the hull frame (docs/theory.md).
 #include <functional>
 #include <map>
-#include <stdexcept>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -121,6 +121,7 @@ class SeakeepingSolver {
   std::vector<double> grid_;  ///< sorted grid frequencies (empty: no grid)
   SeakeepingProblem p_;
   std::vector<StripStation> stations_;
+  std::unique_ptr<StripHull> strip_hull_;  ///< frequency-independent strip data of stations_
   Matrix5d mass_, restoring_;
   std::map<double, std::vector<RadiationSolution>> cache_;  ///< solved frequencies (grid or direct)
   std::vector<RadiationSolution> interpolated_;             ///< scratch of the last interpolation

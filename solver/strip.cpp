@@ -107,8 +107,57 @@ struct PreparedSection {
   const Eigen::Matrix<Complex, Eigen::Dynamic, 3>* potential = nullptr;
   Eigen::Matrix3d roll_shift = Eigen::Matrix3d::Identity();
   const std::vector<Panel>* panels = nullptr;
-  const SectionGeometry* geometry = nullptr;
+  const struct StationContour* contour = nullptr;  ///< the station's wetted contour segments
 };
+
+/// The straight segments of a station's wetted contour (all pieces), for the sectional Froude-Krylov
+/// integrals: frequency-independent, so computed once per hull (StripHull).
+struct ContourSegment {
+  Eigen::Vector2d p0, d, n;  ///< start, p1 - p0, unit normal into the fluid (t_z, -t_y)
+  double len = 0;
+  std::size_t node0 = 0, node1 = 0;  ///< indices of its ends in StationContour::nodes
+};
+struct StationContour {
+  std::vector<Eigen::Vector2d> nodes;    ///< the points of every piece, piece after piece
+  std::vector<ContourSegment> segments;  ///< nonzero-length segments
+};
+
+/// @param[in] g section. @return its contour segments.
+StationContour station_contour(const SectionGeometry& g) {
+  StationContour c;
+  for (const auto& piece : g.pieces) {
+    const std::size_t base = c.nodes.size(), np = piece.points.size();
+    c.nodes.insert(c.nodes.end(), piece.points.begin(), piece.points.end());
+    const std::size_t segments = np - (piece.closed ? 0 : 1);
+    for (std::size_t i = 0; i < segments; ++i) {
+      ContourSegment s;
+      s.node0 = base + i;
+      s.node1 = base + (i + 1) % np;
+      s.p0 = piece.points[i];
+      s.d = piece.points[(i + 1) % np] - s.p0;
+      s.len = s.d.norm();
+      if (s.len == 0.0) continue;
+      const Eigen::Vector2d t = s.d / s.len;
+      s.n = Eigen::Vector2d(t.y(), -t.x());
+      c.segments.push_back(s);
+    }
+  }
+  return c;
+}
+
+}  // namespace
+
+struct StripHull::Impl {
+  std::vector<StripStation> stations;     ///< as given
+  std::vector<std::size_t> order;         ///< station indices sorted by x
+  std::vector<double> weights;            ///< integration weight of the i-th sorted station
+  std::vector<bool> empty;                ///< per sorted station: no wetted contour
+  std::vector<double> area_m2;            ///< per sorted station
+  std::vector<StationContour> contours;   ///< per sorted station
+  double max_area_m2 = 0;
+};
+
+namespace {
 
 /// Prepared hull: sections sorted by x, trapezoid weights and the encounter frequency.
 struct PreparedHull {
@@ -201,29 +250,22 @@ void check_coefficients_match_potentials(const RadiationSolution& s, double rho)
   }
 }
 
-/// Sort stations, check inputs and build the per-station data.
-/// @param[in] stations stations @param[in] sections solutions @param[in] opt options
-PreparedHull prepare(const std::vector<StripStation>& stations, const std::vector<RadiationSolution>& sections,
-                     const StripOptions& opt) {
-  if (stations.size() != sections.size()) throw std::invalid_argument("strip: stations and section solutions differ in number");
-  if (stations.size() < 2) throw std::invalid_argument("strip: need at least two stations");
-  std::vector<std::size_t> order(stations.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return stations[a].x_m < stations[b].x_m; });
-
+/// Check the section solutions against the hull's stations and build the per-frequency data.
+/// @param[in] h hull (StripHull) @param[in] sections solutions, one per station @param[in] opt options
+PreparedHull prepare(const StripHull::Impl& h, const std::vector<RadiationSolution>& sections, const StripOptions& opt) {
+  if (h.stations.size() != sections.size())
+    throw std::invalid_argument("strip: stations and section solutions differ in number");
   PreparedHull hull;
-  std::vector<double> xs;
   bool have_frequency = false;
-  double max_area = 0;
-  for (std::size_t idx : order) {
-    const StripStation& st = stations[idx];
-    const RadiationSolution& sol = sections[idx];
+  for (std::size_t i = 0; i < h.order.size(); ++i) {
+    const StripStation& st = h.stations[h.order[i]];
+    const RadiationSolution& sol = sections[h.order[i]];
     PreparedSection ps;
     ps.x_m = st.x_m;
     ps.weight_m = st.weight_m;
-    ps.geometry = &st.geometry;
-    ps.empty = geometry_is_empty(st.geometry);
-    xs.push_back(st.x_m);
+    ps.contour = &h.contours[i];
+    ps.empty = h.empty[i];
+    ps.area_m2 = h.area_m2[i];
     if (!ps.empty) {
       if (sol.panels.empty() || sol.potential.rows() != static_cast<Eigen::Index>(sol.panels.size()) ||
           sol.normal_velocity.rows() != sol.potential.rows())
@@ -247,22 +289,14 @@ PreparedHull prepare(const std::vector<StripStation>& stations, const std::vecto
       const double w = sol.omega_rad_s;
       ps.t = (w * w) * a.cast<Complex>() - kI * w * b.cast<Complex>();
       ps.panels = &sol.panels;
-      ps.area_m2 = section_properties(st.geometry).area_m2;
-      max_area = std::max(max_area, ps.area_m2);
     }
     hull.sections.push_back(std::move(ps));
   }
-  for (std::size_t i = 1; i < xs.size(); ++i)
-    if (!(xs[i] > xs[i - 1])) throw std::invalid_argument("strip: two stations at the same x");
   if (!have_frequency) throw std::invalid_argument("strip: all sections are empty");
   if (!(hull.omega_e_rad_s > 0)) throw std::invalid_argument("strip: encounter frequency must be > 0");
-  hull.weights = trapezoid_weights(xs);
-  bool all_weighted = true;
-  for (const auto& ps : hull.sections) all_weighted = all_weighted && ps.weight_m > 0;
-  if (all_weighted)
-    for (std::size_t i = 0; i < hull.sections.size(); ++i) hull.weights[i] = hull.sections[i].weight_m;
+  hull.weights = h.weights;
   const PreparedSection& aft = hull.sections.front();
-  hull.transom = opt.transom_terms && !aft.empty && aft.area_m2 > 1e-12 * max_area;
+  hull.transom = opt.transom_terms && !aft.empty && aft.area_m2 > 1e-12 * h.max_area_m2;
   return hull;
 }
 
@@ -291,25 +325,16 @@ void wave_factors(const std::vector<Eigen::Vector2d>& pts, double k, double sin_
   for (int i = 0; i < n; ++i) out[static_cast<std::size_t>(i)] = Complex(re[i], im[i]);
 }
 
-Eigen::Vector3cd froude_krylov_contour_integral(const SectionGeometry& g, double k, double sin_chi) {
+Eigen::Vector3cd froude_krylov_contour_integral(const StationContour& c, double k, double sin_chi) {
   Eigen::Vector3cd s = Eigen::Vector3cd::Zero();
   std::vector<Complex> e;
-  for (const auto& piece : g.pieces) {
-    const std::size_t np = piece.points.size();
-    const std::size_t segments = np - (piece.closed ? 0 : 1);
-    wave_factors(piece.points, k, sin_chi, e);  // at the nodes; segment i runs from node i to node i + 1
-    for (std::size_t i = 0; i < segments; ++i) {
-      const Eigen::Vector2d p0 = piece.points[i], p1 = piece.points[(i + 1) % np];
-      const Eigen::Vector2d d = p1 - p0;
-      const double len = d.norm();
-      if (len == 0.0) continue;
-      const Eigen::Vector2d t = d / len, n(t.y(), -t.x());
-      Complex i0, i1;
-      detail::exp_moments_from_ends(e[i], e[(i + 1) % np], Complex(k * d.y(), -k * d.x() * sin_chi), len, i0, i1);
-      s(0) += n.x() * i0;
-      s(1) += n.y() * i0;
-      s(2) += (p0.x() * n.y() - p0.y() * n.x()) * i0 - i1;
-    }
+  wave_factors(c.nodes, k, sin_chi, e);  // at the nodes
+  for (const ContourSegment& g : c.segments) {
+    Complex i0, i1;
+    detail::exp_moments_from_ends(e[g.node0], e[g.node1], Complex(k * g.d.y(), -k * g.d.x() * sin_chi), g.len, i0, i1);
+    s(0) += g.n.x() * i0;
+    s(1) += g.n.y() * i0;
+    s(2) += (g.p0.x() * g.n.y() - g.p0.y() * g.n.x()) * i0 - i1;
   }
   return s;
 }
@@ -458,7 +483,7 @@ WaveExcitation excitation_of(const PreparedHull& hull, const WaveCondition& wave
     if (s.empty) continue;
     const Complex phase = std::exp(Complex(0.0, -k * s.x_m * cos_chi));  // e^{-i k x cos chi}
     // (5) FK_b(x) = -rho g e^{-ikx cos chi} Int n_b e^{kz - iky sin chi} dl
-    const Eigen::Vector3cd fk = (-rho * g) * phase * froude_krylov_contour_integral(*s.geometry, k, sin_chi);
+    const Eigen::Vector3cd fk = (-rho * g) * phase * froude_krylov_contour_integral(*s.contour, k, sin_chi);
     // (6) D_b(x) = -omega e^{-ikx cos chi} Int psi_b (i n_z + n_y sin chi) e^{kz - iky sin chi} dl
     const Eigen::Vector3cd d = (-w0) * phase * diffraction_contour_integral(s, k, sin_chi);
     if (i == 0) d_aft = d;
@@ -480,20 +505,52 @@ WaveExcitation excitation_of(const PreparedHull& hull, const WaveCondition& wave
 
 }  // namespace
 
+StripHull::StripHull(const std::vector<StripStation>& stations) : impl_(std::make_unique<Impl>()) {
+  Impl& h = *impl_;
+  if (stations.size() < 2) throw std::invalid_argument("strip: need at least two stations");
+  h.stations = stations;
+  h.order.resize(stations.size());
+  std::iota(h.order.begin(), h.order.end(), 0);
+  std::sort(h.order.begin(), h.order.end(), [&](std::size_t a, std::size_t b) { return stations[a].x_m < stations[b].x_m; });
+  std::vector<double> xs;
+  bool all_weighted = true;
+  for (std::size_t idx : h.order) {
+    const StripStation& st = h.stations[idx];
+    xs.push_back(st.x_m);
+    all_weighted = all_weighted && st.weight_m > 0;
+    const bool empty = geometry_is_empty(st.geometry);
+    h.empty.push_back(empty);
+    h.area_m2.push_back(empty ? 0.0 : section_properties(st.geometry).area_m2);
+    h.max_area_m2 = std::max(h.max_area_m2, h.area_m2.back());
+    h.contours.push_back(empty ? StationContour{} : station_contour(st.geometry));
+  }
+  for (std::size_t i = 1; i < xs.size(); ++i)
+    if (!(xs[i] > xs[i - 1])) throw std::invalid_argument("strip: two stations at the same x");
+  h.weights = trapezoid_weights(xs);
+  if (all_weighted)
+    for (std::size_t i = 0; i < h.order.size(); ++i) h.weights[i] = h.stations[h.order[i]].weight_m;
+}
+
+StripHull::~StripHull() = default;
+StripHull::StripHull(StripHull&&) noexcept = default;
+StripHull& StripHull::operator=(StripHull&&) noexcept = default;
+std::size_t StripHull::size() const { return impl_->stations.size(); }
+
 StripCoefficients strip_coefficients(const std::vector<StripStation>& stations, const std::vector<RadiationSolution>& sections,
                                      double speed_m_s, const StripOptions& opt) {
-  return coefficients_of(prepare(stations, sections, opt), speed_m_s);
+  return coefficients_of(prepare(StripHull(stations).impl(), sections, opt), speed_m_s);
 }
 
 WaveExcitation strip_excitation(const std::vector<StripStation>& stations, const std::vector<RadiationSolution>& sections,
                                 const WaveCondition& wave, const StripOptions& opt) {
-  return excitation_of(prepare(stations, sections, opt), wave, opt);
+  const StripHull hull(stations);
+  return excitation_of(prepare(hull.impl(), sections, opt), wave, opt);
 }
 
-StripCondition strip_condition(const std::vector<StripStation>& stations, const std::vector<RadiationSolution>& sections,
-                               const WaveCondition& wave, const StripOptions& opt) {
-  const PreparedHull hull = prepare(stations, sections, opt);
-  return {coefficients_of(hull, wave.speed_m_s), excitation_of(hull, wave, opt)};
+StripCondition strip_condition(const StripHull& hull, const std::vector<RadiationSolution>& sections, const WaveCondition& wave,
+                               const StripOptions& opt) {
+  const PreparedHull prepared = prepare(hull.impl(), sections, opt);
+  return {coefficients_of(prepared, wave.speed_m_s), excitation_of(prepared, wave, opt)};
 }
 
 }  // namespace driftstrip

@@ -20,6 +20,7 @@
 #include "solver/modes.h"
 #include "solver/section_bem.h"
 
+#include <memory>
 #include <vector>
 
 namespace driftstrip {
@@ -104,15 +105,40 @@ struct StripCondition {
   WaveExcitation excitation;
 };
 
+/// The frequency-independent part of the strip integration of one hull: the stations (copied) sorted along
+/// x, their integration weights and wetted areas, and the contour segments (length, normal) of the
+/// sectional Froude-Krylov integrals. Built once per hull and reused for every condition (the sweep's
+/// staged pipeline; the free functions above build one per call).
+class StripHull {
+ public:
+  /// @param[in] stations hull stations, in any order (sections are matched to them by index)
+  /// @throws std::invalid_argument for fewer than two stations or two stations at the same x
+  explicit StripHull(const std::vector<StripStation>& stations);
+  ~StripHull();
+  StripHull(StripHull&&) noexcept;
+  StripHull& operator=(StripHull&&) noexcept;
+  StripHull(const StripHull&) = delete;
+  StripHull& operator=(const StripHull&) = delete;
+  /// @return number of stations.
+  std::size_t size() const;
+
+  struct Impl;  ///< internal
+  /// @return the internal data (strip.cpp).
+  const Impl& impl() const { return *impl_; }
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
 /// strip_coefficients(stations, sections, wave.speed_m_s, opt) and strip_excitation(stations, sections,
 /// wave, opt) from one preparation of the sections (the sweep's per-condition call; same results).
-/// @param[in] stations hull stations
-/// @param[in] sections section solutions at wave.omega_e_rad_s
+/// @param[in] hull stations of the hull (StripHull)
+/// @param[in] sections section solutions at wave.omega_e_rad_s, one per station in the stations' order
 /// @param[in] wave incident wave (make_wave_condition); omega_e must be > 0
 /// @param[in] opt options
 /// @throws std::invalid_argument as strip_coefficients and strip_excitation
-StripCondition strip_condition(const std::vector<StripStation>& stations, const std::vector<RadiationSolution>& sections,
-                               const WaveCondition& wave, const StripOptions& opt = {});
+StripCondition strip_condition(const StripHull& hull, const std::vector<RadiationSolution>& sections, const WaveCondition& wave,
+                               const StripOptions& opt = {});
 
 // ---- lower-level pieces, exposed for tests --------------------------------------------------
 
