@@ -10,6 +10,7 @@
 #include "geometry/cgal_surface_mesh.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace driftstrip {
@@ -98,10 +99,32 @@ struct HullSlicer::Impl {
 };
 
 HullSlicer::HullSlicer(const TriangleMesh& m) : impl_(std::make_unique<Impl>()) {
-  if (!cgal::to_surface_mesh(m, impl_->mesh))
-    throw InputError("the hull mesh is not a manifold surface; run 'driftstrip check' on it");
   const auto bb = bounding_box(m);
-  impl_->tol = 1e-7 * std::max(1.0, (bb[1] - bb[0]).norm());
+  const double size = std::max(1.0, (bb[1] - bb[0]).norm());
+  impl_->tol = 1e-7 * size;
+  // cut() keeps only what lies below z = 0, so the mesh and its edge tree need only the faces that reach
+  // below a band 1e-3 of the hull size above the water: the cut of that open surface ends on its top
+  // boundary, above the water, where wetted_parts treats it as dry (a third to a half fewer edges for a
+  // ship hull with its freeboard and deck). A band whose faces do not form a halfedge mesh (a vertex left
+  // with two fans) falls back to the whole hull.
+  const double band = 1e-3 * size;
+  TriangleMesh wet;
+  std::vector<int> index(m.vertices.size(), -1);
+  for (const auto& f : m.faces) {
+    if (std::min({m.vertices[f[0]].z(), m.vertices[f[1]].z(), m.vertices[f[2]].z()}) >= band) continue;
+    std::array<int, 3> g;
+    for (int i = 0; i < 3; ++i) {
+      int& k = index[f[i]];
+      if (k < 0) {
+        k = static_cast<int>(wet.vertices.size());
+        wet.vertices.push_back(m.vertices[f[i]]);
+      }
+      g[i] = k;
+    }
+    wet.faces.push_back(g);
+  }
+  if (!cgal::to_surface_mesh(wet, impl_->mesh) && !cgal::to_surface_mesh(m, impl_->mesh))
+    throw InputError("the hull mesh is not a manifold surface; run 'driftstrip check' on it");
   // One AABB tree of the edges, reused by every cut (CGAL mesh_slicer_example.cpp).
   impl_->tree.insert(edges(impl_->mesh).first, edges(impl_->mesh).second, impl_->mesh);
   impl_->tree.build();

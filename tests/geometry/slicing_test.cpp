@@ -139,10 +139,12 @@ TEST(Slicing, RefusesBadArguments) {
 }
 
 TEST(Slicing, RefusesAPinchedMesh) {
-  // No halfedge mesh holds a vertex with two fans: the slicer must say so, not build a broken mesh.
+  // No halfedge mesh holds a vertex with two fans: the slicer must say so, not build a broken mesh. The
+  // pinch (z = 1) lies under the water here (a defect wholly above the water is outside the faces the
+  // slicer keeps; 'driftstrip check' reports it).
   SlicingOptions o;
   o.stations = 4;
-  o.waterline_z_m = 0.5;
+  o.waterline_z_m = 1.5;
   try {
     slice_hull(testing::pinched_boxes(), o);
     ADD_FAILURE() << "no error for a pinched mesh";
