@@ -3,7 +3,7 @@
 // geometry_row / wave_row, dense_kernels.h). Compiled with -mavx2 -mfma and called only when the CPU has
 // both (resolve_isa in green2d.cpp). Each function computes the same formulas as its scalar reference, lane by
 // lane over consecutive nodes or panels; the results differ from the scalar ones only by rounding (fused
-// multiply-adds, and log/atan2 by the polynomials below instead of libm), which the tests bound.
+// multiply-adds, and libmvec's exp/sin/cos/log/atan2 instead of libm's), which the tests bound.
 //
 // Everything here has internal linkage except the entry points declared in kernel_abi.h, and this file
 // includes no header with inline code of external linkage (see kernel_abi.h for why).
@@ -12,10 +12,13 @@
 
 #include <immintrin.h>
 
-// glibc's vector math library (libmvec, part of libc6): 4-lane AVX2 exp, sin and cos, < 4 ulp.
+// glibc's vector math library (libmvec, part of libc6; atan2 since glibc 2.35): 4-lane AVX2 exp, sin, cos,
+// log and atan2, each within 4 ulp.
 extern "C" __m256d _ZGVdN4v_exp(__m256d x);
 extern "C" __m256d _ZGVdN4v_sin(__m256d x);
 extern "C" __m256d _ZGVdN4v_cos(__m256d x);
+extern "C" __m256d _ZGVdN4v_log(__m256d x);
+extern "C" __m256d _ZGVdN4vv_atan2(__m256d y, __m256d x);
 
 namespace driftstrip {
 namespace detail {
@@ -43,9 +46,6 @@ inline v4 vand(v4 a, v4 b) { return _mm256_and_pd(a, b); }
 inline v4 vor(v4 a, v4 b) { return _mm256_or_pd(a, b); }
 inline v4 vandnot(v4 a, v4 b) { return _mm256_andnot_pd(a, b); }  // ~a & b
 inline int bits(v4 mask) { return _mm256_movemask_pd(mask); }
-inline v4 signbit_set(v4 a) {  // all-ones where the sign bit of a is set (-0.0 included)
-  return _mm256_castsi256_pd(_mm256_srai_epi32(_mm256_shuffle_epi32(_mm256_castpd_si256(a), 0xF5), 31));
-}
 
 /// Lane masks for 0..4 active lanes (maskload / maskstore read only the sign bit).
 alignas(32) constexpr long long kLaneMask[5][4] = {{0, 0, 0, 0}, {-1, 0, 0, 0}, {-1, -1, 0, 0}, {-1, -1, -1, 0}, {-1, -1, -1, -1}};
@@ -65,72 +65,10 @@ inline void store_n(double* p, v4 a, int c) {
   _mm256_maskstore_pd(p, lane_mask(c), a);
 }
 
-/// Natural logarithm of positive normal doubles (fdlibm e_log.c, Sun Microsystems 1993: x = 2^k (1 + f),
-/// sqrt(2)/2 < 1 + f < sqrt(2), log(1 + f) = f - s (f - R) with s = f/(2 + f) and R a minimax polynomial
-/// in s^2; error < 1 ulp). No special cases: the callers pass r^2 > 0.
-inline v4 vlog(v4 x) {
-  constexpr double ln2_hi = 6.93147180369123816490e-01, ln2_lo = 1.90821492927058770002e-10;
-  constexpr double Lg1 = 6.666666666666735130e-01, Lg2 = 3.999999999940941908e-01, Lg3 = 2.857142874366239149e-01,
-                   Lg4 = 2.222219843214978396e-01, Lg5 = 1.818357216161805012e-01, Lg6 = 1.531383769920937332e-01,
-                   Lg7 = 1.479819860511658591e-01;
-  const __m256i xi = _mm256_castpd_si256(x);
-  // mantissa with the exponent of 1.0: m in [1, 2)
-  const __m256i mant = _mm256_or_si256(_mm256_and_si256(xi, _mm256_set1_epi64x(0x000FFFFFFFFFFFFFLL)),
-                                       _mm256_set1_epi64x(0x3FF0000000000000LL));
-  v4 m = _mm256_castsi256_pd(mant);
-  // biased exponent as a double: OR it into the mantissa of 2^52 and subtract 2^52
-  const __m256i ebits = _mm256_srli_epi64(xi, 52);
-  const v4 two52 = set1(4503599627370496.0);
-  v4 e = _mm256_castsi256_pd(_mm256_or_si256(ebits, _mm256_castpd_si256(two52))) - two52 - set1(1023.0);
-  const v4 big = gt(m, set1(1.41421356237309504880));
-  m = sel(big, m * set1(0.5), m);
-  e = sel(big, e + set1(1.0), e);
-  const v4 f = m - set1(1.0);
-  const v4 s = f / (set1(2.0) + f);
-  const v4 z = s * s, w = z * z;
-  const v4 t1 = w * (set1(Lg2) + w * (set1(Lg4) + w * set1(Lg6)));
-  const v4 t2 = z * (set1(Lg1) + w * (set1(Lg3) + w * (set1(Lg5) + w * set1(Lg7))));
-  const v4 R = t2 + t1;
-  const v4 hfsq = set1(0.5) * f * f;
-  return e * set1(ln2_hi) - ((hfsq - (s * (hfsq + R) + e * set1(ln2_lo))) - f);
-}
-
 /// log(r^2) with log(0) := 0 (the scalar log_sq convention).
 inline v4 vlog_sq(v4 r2) {
   const v4 pos = gt(r2, set1(0.0));
-  return vand(pos, vlog(sel(pos, r2, set1(1.0))));
-}
-
-/// atan(num/den) for 0 <= num <= den, den > 0 (Cephes atan.c, Moshier 1989, as atan_unit in green2d.cpp:
-/// x > tan(pi/8) is reduced by atan(x) = pi/4 + atan((x-1)/(x+1)), then atan(x) = x + x z P(z)/Q(z),
-/// z = x^2). The reduced argument (x-1)/(x+1) = (num-den)/(num+den) is formed from num and den directly,
-/// so that one division serves both branches.
-inline v4 vatan_ratio(v4 num, v4 den) {
-  constexpr double P0 = -8.750608600031904122785E-1, P1 = -1.615753718733365076637E1, P2 = -7.500855792314704667340E1,
-                   P3 = -1.228866684490136173410E2, P4 = -6.485021904942025371773E1;
-  constexpr double Q0 = 2.485846490142306297962E1, Q1 = 1.650270098316988542046E2, Q2 = 4.328810604912902668951E2,
-                   Q3 = 4.853903996359136964868E2, Q4 = 1.945506571482613964425E2;
-  constexpr double kTanPi8 = 0.41421356237309504880, kMoreBits = 6.123233995736765886130E-17;
-  const v4 red = gt(num, set1(kTanPi8) * den);
-  const v4 y0 = vand(red, set1(0.25 * kPi));
-  const v4 extra = vand(red, set1(0.5 * kMoreBits));
-  const v4 x = sel(red, num - den, num) / sel(red, num + den, den);
-  const v4 z = x * x;
-  const v4 p = (((set1(P0) * z + set1(P1)) * z + set1(P2)) * z + set1(P3)) * z + set1(P4);
-  const v4 q = ((((z + set1(Q0)) * z + set1(Q1)) * z + set1(Q2)) * z + set1(Q3)) * z + set1(Q4);
-  return y0 + (x + (x * z * p / q + extra));
-}
-
-/// atan2(y, x) (as atan2_cephes in green2d.cpp); (0, 0) gives 0 or +-pi by the signs, like libm.
-inline v4 vatan2(v4 y, v4 x) {
-  const v4 ay = vabs(y), ax = vabs(x);
-  const v4 swap = gt(ay, ax);
-  const v4 num = sel(swap, ax, ay), den = sel(swap, ay, ax);
-  const v4 zero = eq(den, set1(0.0));
-  const v4 t = vandnot(zero, vatan_ratio(num, sel(zero, set1(1.0), den)));
-  v4 a = sel(swap, set1(0.5 * kPi) - t, t);
-  a = sel(signbit_set(x), set1(kPi) - a, a);
-  return sel(signbit_set(y), set1(0.0) - a, a);
+  return vand(pos, _ZGVdN4v_log(sel(pos, r2, set1(1.0))));
 }
 
 /// H = e^{-Z} (Ein(-Z) - gamma) + (1 - e^{-Z}) log(-Z) (A&S 5.1.11) by the power series of Ein in four
@@ -328,8 +266,8 @@ void geometry_row(const KernelPolyline& poly, double y, double z, int self_panel
     const v4 dy2 = dy * dy;
     store_n(lr1 + k, vlog_sq(dy2 + dz1 * dz1), c);
     store_n(half_log_r3 + k, set1(0.5) * vlog_sq(dy2 + dz3 * dz3), c);
-    store_n(phi1 + k, vatan2(zero - dz1, zero - dy), c);  // polar angle of q - p
-    const v4 a = vatan2(vabs(dy), dz3);                    // arg(-Z) in [pi/2, pi]
+    store_n(phi1 + k, _ZGVdN4vv_atan2(zero - dz1, zero - dy), c);  // polar angle of q - p
+    const v4 a = _ZGVdN4vv_atan2(vabs(dy), dz3);                    // arg(-Z) in [pi/2, pi]
     store_n(arg_mZ + k, a, c);
     store_n(phi3 + k, sel(le(dy, zero), a - half_pi, set1(3.0) * half_pi - a), c);
   }
