@@ -118,6 +118,7 @@ void SeakeepingSolver::precompute(const std::vector<double>& omegas, int threads
     // interpolates the SR108 RAOs as well as 40 uniform points did (docs/theory.md, frequency grid).
     const double lo = todo.front(), hi = todo.back();
     grid_.clear();
+    interpolated_at_ = -1.0;  // the scratch interpolation belongs to the old grid
     for (int i = 0; i < p_.frequency_grid; ++i)
       grid_.push_back(lo + (hi - lo) * std::pow(static_cast<double>(i) / (p_.frequency_grid - 1), kGridPower));
     grid_.back() = hi;  // exactly (pow(1, p) is 1, but keep the end exact whatever the power)

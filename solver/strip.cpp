@@ -95,12 +95,10 @@ namespace {
 
 constexpr Complex kI{0.0, 1.0};
 
-/// Per-station data prepared once: sectional t matrix and potentials with roll about the origin.
+/// Per-station data of one frequency: sectional t matrix and potentials with roll about the origin.
 struct PreparedSection {
   double x_m = 0;
-  double weight_m = 0;
   bool empty = true;
-  double area_m2 = 0;
   Eigen::Matrix3cd t = Eigen::Matrix3cd::Zero();  ///< t_bc = omega_e^2 a_bc - i omega_e b_bc
   /// The solver's potentials psi' (roll about its axis) and the roll shift P: potentials with roll about the
   /// origin are psi = psi' P^T (roll_shift_matrix), applied to the sectional integrals rather than to psi'.
@@ -162,7 +160,7 @@ namespace {
 /// Prepared hull: sections sorted by x, trapezoid weights and the encounter frequency.
 struct PreparedHull {
   std::vector<PreparedSection> sections;
-  std::vector<double> weights;
+  const std::vector<double>* weights = nullptr;  ///< the StripHull's, per sorted station
   double omega_e_rad_s = 0;
   bool transom = false;  ///< transom terms active (option on and aftmost section nonzero)
 };
@@ -262,10 +260,8 @@ PreparedHull prepare(const StripHull::Impl& h, const std::vector<RadiationSoluti
     const RadiationSolution& sol = sections[h.order[i]];
     PreparedSection ps;
     ps.x_m = st.x_m;
-    ps.weight_m = st.weight_m;
     ps.contour = &h.contours[i];
     ps.empty = h.empty[i];
-    ps.area_m2 = h.area_m2[i];
     if (!ps.empty) {
       if (sol.panels.empty() || sol.potential.rows() != static_cast<Eigen::Index>(sol.panels.size()) ||
           sol.normal_velocity.rows() != sol.potential.rows())
@@ -294,9 +290,9 @@ PreparedHull prepare(const StripHull::Impl& h, const std::vector<RadiationSoluti
   }
   if (!have_frequency) throw std::invalid_argument("strip: all sections are empty");
   if (!(hull.omega_e_rad_s > 0)) throw std::invalid_argument("strip: encounter frequency must be > 0");
-  hull.weights = h.weights;
+  hull.weights = &h.weights;
   const PreparedSection& aft = hull.sections.front();
-  hull.transom = opt.transom_terms && !aft.empty && aft.area_m2 > 1e-12 * h.max_area_m2;
+  hull.transom = opt.transom_terms && !aft.empty && h.area_m2.front() > 1e-12 * h.max_area_m2;
   return hull;
 }
 
@@ -444,7 +440,7 @@ StripCoefficients coefficients_of(const PreparedHull& hull, double speed_m_s) {
     if (s.empty) continue;
     for (Mode j : kAllModes)
       for (Mode k : kAllModes)
-        t3(index(j), index(k)) += hull.weights[i] * potential_factor(j, s.x_m, -u, w) * potential_factor(k, s.x_m, u, w) *
+        t3(index(j), index(k)) += (*hull.weights)[i] * potential_factor(j, s.x_m, -u, w) * potential_factor(k, s.x_m, u, w) *
                                   s.t(base_mode(j), base_mode(k));
   }
   if (hull.transom) {
@@ -489,10 +485,10 @@ WaveExcitation excitation_of(const PreparedHull& hull, const WaveCondition& wave
     if (i == 0) d_aft = d;
     for (Mode j : kAllModes) {
       const int b = base_mode(j);
-      out.froude_krylov(index(j)) += hull.weights[i] * normal_weight(j, s.x_m) * fk(b);
+      out.froude_krylov(index(j)) += (*hull.weights)[i] * normal_weight(j, s.x_m) * fk(b);
       // rho (i omega_e w_j + U mu_j) D_b = rho i omega_e c_j(x; -U) D_b
       out.diffraction(index(j)) +=
-          hull.weights[i] * rho * (kI * we * normal_weight(j, s.x_m) + u * normal_weight_slope(j)) * d(b);
+          (*hull.weights)[i] * rho * (kI * we * normal_weight(j, s.x_m) + u * normal_weight_slope(j)) * d(b);
     }
   }
   if (hull.transom) {
