@@ -243,6 +243,7 @@ struct SectionSolver::Impl {
   int total_nodes = 0;
   RowBlock body;                                        ///< panel midpoints (self panels set)
   std::map<std::pair<std::size_t, int>, RowBlock> lid;  ///< (piece, M) -> lid rows of that piece
+  detail::SplitRows scratch_A, scratch_S;               ///< influence matrices of the last solve (reused storage)
 
   /// Fills the geometry stage of `points`; row r is the midpoint of panel self[r] (global index) or -1.
   RowBlock make_rows(std::vector<Vector2d> points, const std::vector<int>& self) const {
@@ -362,9 +363,11 @@ InternalSolution SectionSolver::Impl::solve(double omega, const std::vector<int>
   std::vector<detail::PolylineWave> waves;
   waves.reserve(frames.size());
   for (const auto& f : frames) waves.push_back(detail::make_wave(f, K));
-  SplitRows A, S;
-  A.resize(N + M, N);
-  S.resize(N + M, N);
+  // Every entry is written below (each row, every piece's panels): the solver's scratch is reused.
+  SplitRows& A = scratch_A;
+  SplitRows& S = scratch_S;
+  A.reshape_for_overwrite(N + M, N);
+  S.reshape_for_overwrite(N + M, N);
   wave_rows(*this, body, waves, 0, A, S);
   int row0 = N;
   for (const RowBlock* b : lid_blocks) {

@@ -32,6 +32,13 @@ struct SplitStorage {
     re.assign(static_cast<std::size_t>(r) * c, 0.0);
     im.assign(static_cast<std::size_t>(r) * c, 0.0);
   }
+  /// resize for a caller that writes every entry: storage is kept (no zero fill) when it is large enough.
+  void reshape_for_overwrite(int r, int c) {
+    rows = r;
+    cols = c;
+    re.resize(static_cast<std::size_t>(r) * c);
+    im.resize(static_cast<std::size_t>(r) * c);
+  }
 };
 
 /// Row-major complex matrix, split storage: row i at i * cols.
