@@ -198,7 +198,9 @@ cd e1_upper(cd z, bool scaled) {
       return std::exp(-z) * TaylorTable::centre_value(z);
     }
     case Method::kContinuedFraction: {
-      const cd s = r > 1e100 ? 1.0 / z : exp_e1_continued_fraction(z);
+      // 1/z as conj(z)/r/r: the solver is built with -fcx-limited-range, whose complex quotient would
+      // overflow |z|^2 for |z| > 1e154
+      const cd s = r > 1e100 ? std::conj(z) / r / r : exp_e1_continued_fraction(z);
       return scaled ? s : std::exp(-z) * s;
     }
     case Method::kAsymptotic:

@@ -157,6 +157,9 @@ TEST(ComplexExpint, SpecialValues) {
   EXPECT_EQ(expint_ein(0.0), cd(0.0));
   // Very large |z|: e^z E1(z) -> 1/z.
   EXPECT_LT(rel_err(exp_e1(cd(1e8, 1e8)), 1.0 / cd(1e8, 1e8)), 1e-7);
+  // and without overflow of |z|^2 (e^z E1(z) -> 1/z = conj(z)/|z|^2 ~ 7e-201 here)
+  const cd huge(1e200, 1e200);
+  EXPECT_LT(rel_err(exp_e1(huge), std::conj(huge) / std::abs(huge) / std::abs(huge)), 1e-12);
 }
 
 struct TaylorRow {
