@@ -2,6 +2,7 @@
 #include "apps/case_file.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -14,9 +15,38 @@ namespace driftstrip::app {
 namespace {
 
 /// Reads one table, remembering which keys were used so that unknown ones are reported.
+/// Levenshtein distance of two keys, case-insensitive (a typo of "kg_m" as "kg_M" or "kgm" is near).
+std::size_t key_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> d(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) d[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = d[0];
+    d[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = d[j];
+      const bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) == std::tolower(static_cast<unsigned char>(b[j - 1]));
+      d[j] = std::min({d[j] + 1, d[j - 1] + 1, diag + (same ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return d[b.size()];
+}
+
+/// The candidate nearest to `key` if it is near enough to be a typo (at most a third of its letters differ).
+std::optional<std::string> nearest_key(const std::string& key, const std::vector<std::string>& candidates) {
+  std::optional<std::string> best;
+  std::size_t best_d = std::max<std::size_t>(1, key.size() / 3) + 1;
+  for (const auto& c : candidates) {
+    const std::size_t d = key_distance(key, c);
+    if (d < best_d) best_d = d, best = c;
+  }
+  return best;
+}
+
 class Section {
  public:
-  Section(const toml::table* t, std::string name, std::string file) : t_(t), name_(std::move(name)), file_(std::move(file)) {}
+  Section(const toml::table* t, std::string name, std::string file, std::map<std::string, int>* lines = nullptr)
+      : t_(t), name_(std::move(name)), file_(std::move(file)), lines_(lines) {}
   bool present() const { return t_ != nullptr; }
 
   [[noreturn]] void fail(const std::string& key, const std::string& what) const {
@@ -27,12 +57,14 @@ class Section {
       else
         where += ":" + std::to_string(t_->source().begin.line);
     }
-    throw InputError(where + ": [" + name_ + "] " + key + ": " + what);
+    throw InputError(where + ": [" + name_ + "] " + key + ": " + what + typo_of(key));
   }
 
   const toml::node* node(const std::string& key) {
     used_.insert(key);
-    return t_ ? t_->get(key) : nullptr;
+    const toml::node* n = t_ ? t_->get(key) : nullptr;
+    if (n && lines_) (*lines_)[name_ + "." + key] = static_cast<int>(n->source().begin.line);
+    return n;
   }
 
   std::optional<double> number(const std::string& key) {
@@ -110,20 +142,51 @@ class Section {
   void no_unknown_keys() const {
     if (!t_) return;
     for (const auto& [k, v] : *t_)
-      if (!used_.count(std::string(k.str())))
+      if (!used_.count(std::string(k.str()))) {
+        const auto near = nearest_key(std::string(k.str()), known_);
         throw InputError(file_ + ":" + std::to_string(v.source().begin.line) + ": [" + name_ + "] unknown key '" +
-                         std::string(k.str()) + "'" + hint());
+                         std::string(k.str()) + "'" + (near ? ": did you mean '" + *near + "'?" : "") + hint());
+      }
   }
-  void set_hint(std::string h) { hint_ = std::move(h); }
+  /// The keys this table knows, ", "-separated: listed with an unknown key, and searched for typos.
+  void set_hint(std::string h) {
+    hint_ = std::move(h);
+    known_.clear();
+    std::size_t a = 0;
+    while (a < hint_.size()) {
+      const std::size_t b = std::min(hint_.find(", ", a), hint_.size());
+      known_.push_back(hint_.substr(a, b - a));
+      a = b + 2;
+    }
+  }
 
  private:
   std::string hint() const { return hint_.empty() ? "" : " (known keys: " + hint_ + ")"; }
+  /// For a missing key: an unknown key of the table that looks like a typo of it.
+  std::string typo_of(const std::string& key) const {
+    if (!t_ || t_->get(key)) return "";
+    for (const auto& [k, v] : *t_) {
+      const std::string name(k.str());
+      if (used_.count(name) || std::find(known_.begin(), known_.end(), name) != known_.end()) continue;
+      if (nearest_key(name, {key}))
+        return " (line " + std::to_string(v.source().begin.line) + " has the unknown key '" + name + "': did you mean '" + key +
+               "'?)";
+    }
+    return "";
+  }
   const toml::table* t_;
   std::string name_, file_, hint_;
+  std::map<std::string, int>* lines_;
+  std::vector<std::string> known_;
   std::set<std::string> used_;
 };
 
 }  // namespace
+
+std::string SolveCase::where(const std::string& table, const std::string& key) const {
+  const auto it = key_lines.find(table + "." + key);
+  return case_path + (it == key_lines.end() ? "" : ":" + std::to_string(it->second)) + ": [" + table + "] " + key;
+}
 
 SolveCase read_case(const std::string& path) {
   if (!std::filesystem::exists(path)) throw InputError(path + ": no such case file");
@@ -156,16 +219,30 @@ SolveCase parse_case(const std::string& text, const std::string& path, bool chec
   };
 
   {
-    Section s(table_of("hull"), "hull", path);
+    Section s(table_of("hull"), "hull", path, &c.key_lines);
     if (!s.present()) throw InputError(path + ": missing table [hull] with mesh (or offsets), draft_m and lpp_m");
-    s.set_hint("mesh, offsets, draft_m, lpp_m, units, up, translate_m");
+    s.set_hint("mesh, offsets, draft_m, waterline_z_m, lpp_m, units, up, translate_m, accept_defects");
     const auto mesh = s.string("mesh"), off = s.string("offsets");
     if (mesh.has_value() == off.has_value()) s.fail("mesh", "give exactly one of mesh = \"path\" and offsets = \"path\"");
     if (mesh) c.mesh_path = resolve(*mesh);
     if (off) c.offsets_path = resolve(*off);
     const std::string& file = mesh ? c.mesh_path : c.offsets_path;
     if (check_files && !fs::exists(file)) s.fail(mesh ? "mesh" : "offsets", "no such file: " + file);
-    c.draft_m = s.positive("draft_m", "the draft (m) above the lowest point of the hull");
+    // The draft is measured from the baseline z = 0 of the design frame, so it is the waterline z
+    // (docs/conventions.md); either name may be given.
+    const toml::node* wz = s.node("waterline_z_m");
+    if (wz && s.node("draft_m")) s.fail("waterline_z_m", "give draft_m or waterline_z_m, not both (they are the same height)");
+    c.draft_m = wz ? s.positive("waterline_z_m", "the waterline height (m) above the baseline z = 0")
+                   : s.positive("draft_m", "the draft (m) above the baseline z = 0 (or waterline_z_m)");
+    if (const toml::node* n = s.node("accept_defects")) {
+      const toml::array* arr = n->as_array();
+      if (!arr) s.fail("accept_defects", "expected a list of defect names, e.g. [\"self-intersections\"]");
+      for (const auto& e : *arr) {
+        const auto v = e.value<std::string>();
+        if (!v) s.fail("accept_defects", "expected a list of defect names (strings)");
+        c.accept_defects.push_back(*v);
+      }
+    }
     c.lpp_m = s.positive("lpp_m", "the length between perpendiculars (m)");
     if (auto u = s.string("units")) c.units = *u;
     if (auto u = s.string("up")) c.up = *u;
@@ -176,7 +253,7 @@ SolveCase parse_case(const std::string& text, const std::string& path, bool chec
     s.no_unknown_keys();
   }
   {
-    Section s(table_of("mass"), "mass", path);
+    Section s(table_of("mass"), "mass", path, &c.key_lines);
     if (!s.present()) throw InputError(path + ": missing table [mass] with kg_m and radius_of_gyration_m = { roll, pitch, yaw }");
     s.set_hint("kg_m, lcg_m, mass_kg, radius_of_gyration_m, products_of_inertia_kg_m2");
     c.kg_m = s.positive("kg_m", "the height of the centre of gravity above the baseline (m)");
@@ -230,7 +307,7 @@ SolveCase parse_case(const std::string& text, const std::string& path, bool chec
     s.no_unknown_keys();
   }
   {
-    Section s(table_of("conditions"), "conditions", path);
+    Section s(table_of("conditions"), "conditions", path, &c.key_lines);
     if (!s.present())
       throw InputError(path + ": missing table [conditions] with froude (or speed_kn), heading_deg and wave lengths");
     s.set_hint("froude, speed_kn, drift_deg, heading_deg, wavelength_over_lpp, omega_rad_s");

@@ -4,6 +4,7 @@
 /// The TOML case file of `driftstrip solve` (docs/formats.md#case-file), read with toml++ and
 /// validated: every error names the key (and line) and what was expected.
 #include <Eigen/Dense>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,7 +17,8 @@ struct SolveCase {
   // [hull]
   std::string mesh_path;     ///< either a mesh ...
   std::string offsets_path;  ///< ... or a native offset file (drift 0 only)
-  double draft_m = 0;
+  double draft_m = 0;        ///< above the baseline z = 0: the waterline z of the design frame (draft_m or waterline_z_m)
+  std::vector<std::string> accept_defects;  ///< mesh defects taken as warnings (mesh_defect_kinds())
   double lpp_m = 0;
   std::string units = "m", up = "z";
   Eigen::Vector3d translate_m{0, 0, 0};
@@ -45,6 +47,11 @@ struct SolveCase {
   // [output]
   bool plots = true;
   bool offsets = true;  ///< write the offset table and body plan per drift angle
+  /// Line of each key given, as "table.key" (e.g. "hull.draft_m"), for messages about values that are
+  /// read correctly but turn out unusable later (an unstable KG, a draft above the deck).
+  std::map<std::string, int> key_lines;
+  /// "FILE:LINE: [table] key" for such a message. @param[in] table table name @param[in] key key
+  std::string where(const std::string& table, const std::string& key) const;
 };
 
 /// Read and validate a case file.

@@ -1,8 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "apps/cli_common.h"
 
+#include <fmt/core.h>
+
 #include <cmath>
 #include <sstream>
+
+#include "geometry/design_frame.h"
+#include "geometry/mesh_check.h"
 
 namespace driftstrip::app {
 
@@ -11,6 +16,11 @@ void FrameArgs::add_to(CLI::App& cmd) {
   cmd.add_option("--up", up, "vertical axis of the file: z, or y (then (x,y,z) -> (x,-z,y))")->capture_default_str();
   cmd.add_option("--translate", translate, "DX,DY,DZ (m) added after scaling: put midship at x = 0, the baseline at z = 0");
   cmd.add_flag("--keel-to-zero", keel_to_zero, "shift z so that the lowest point is on the baseline z = 0");
+  std::string kinds;
+  for (const auto& k : mesh_defect_kinds()) kinds += (kinds.empty() ? "" : ", ") + k;
+  cmd.add_option("--accept-defects", accept_defects,
+                 "mesh defects to take as warnings, comma-separated (" + kinds + "): only when they cannot change the answer")
+      ->delimiter(',');
 }
 
 Eigen::Vector3d parse_triple(const std::string& text, const std::string& option) {
@@ -36,6 +46,31 @@ MeshFrame FrameArgs::frame() const {
   if (!translate.empty()) f.translate_m = parse_triple(translate, "--translate");
   f.keel_to_zero = keel_to_zero;
   return f;
+}
+
+TriangleMesh load_hull(const std::string& path, const FrameArgs& frame, std::optional<double> waterline_z) {
+  LoadedMesh lm = load_mesh(path, frame.frame());
+  MeshCheckOptions copt;
+  copt.waterline_z_m = waterline_z;
+  copt.accept = frame.accept_defects;
+  const MeshReport r = check_mesh(lm.mesh, copt);
+  for (const auto& w : r.warnings) fmt::print(stderr, "warning: {}: {}\n", path, w);
+  if (!r.errors.empty()) {
+    std::string all;
+    for (const auto& e : r.errors) all += (all.empty() ? "" : "; ") + e;
+    throw UnusableInputError(path + ": " + all + " (run 'driftstrip check " + path + "' for the full report)");
+  }
+  return std::move(lm.mesh);
+}
+
+void warn_design_frame(const std::string& path, const TriangleMesh& mesh, const Hydrostatics& h, bool lpp_given) {
+  for (const auto& w : design_frame_warnings(mesh, h, lpp_given)) fmt::print(stderr, "warning: {}: {}\n", path, w);
+}
+
+double waterline_from_args(double draft, double waterline_z) {
+  if (std::isnan(draft) == std::isnan(waterline_z)) throw InputError("give exactly one of --draft and --waterline-z");
+  if (!std::isnan(draft) && !(draft > 0)) throw InputError("--draft must be positive (m above the baseline z = 0)");
+  return std::isnan(draft) ? waterline_z : draft;
 }
 
 }  // namespace driftstrip::app

@@ -22,10 +22,21 @@ namespace {
 struct CheckArgs {
   std::string mesh;
   FrameArgs frame;
+  double draft = NAN, waterline_z = NAN;
   bool no_repair = false;
   bool json = false;
   std::string output;
 };
+
+nlohmann::json defects_json(const std::vector<MeshDefect>& defects) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& d : defects) {
+    nlohmann::json pts = nlohmann::json::array();
+    for (const auto& p : d.points) pts.push_back({p.x(), p.y(), p.z()});
+    out.push_back({{"kind", d.kind}, {"count", d.count}, {"faces", d.faces}, {"centroids_m", pts}, {"message", d.message}});
+  }
+  return out;
+}
 
 nlohmann::json report_json(const MeshReport& r) {
   return {{"triangles", r.triangles},
@@ -42,6 +53,7 @@ nlohmann::json report_json(const MeshReport& r) {
           {"self_intersecting_face_pairs", r.self_intersections},
           {"enclosed_volume_m3", r.signed_volume_m3},
           {"normals_were_inverted", r.inverted},
+          {"defects", defects_json(r.defects)},
           {"errors", r.errors},
           {"warnings", r.warnings}};
 }
@@ -50,6 +62,8 @@ int run_check(const CheckArgs& a) {
   LoadedMesh lm = load_mesh(a.mesh, a.frame.frame());
   MeshCheckOptions opt;
   opt.repair_orientation = !a.no_repair;
+  opt.accept = a.frame.accept_defects;
+  if (!std::isnan(a.draft) || !std::isnan(a.waterline_z)) opt.waterline_z_m = waterline_from_args(a.draft, a.waterline_z);
   const MeshReport r = check_mesh(lm.mesh, opt);
   if (a.json) {
     auto j = report_json(r);
@@ -94,37 +108,30 @@ struct HydroArgs {
 };
 
 int run_hydrostatics(const HydroArgs& a) {
-  LoadedMesh lm = load_mesh(a.mesh, a.frame.frame());
-  MeshCheckOptions copt;
-  copt.test_self_intersections = false;
-  const MeshReport r = check_mesh(lm.mesh, copt);
-  if (!r.errors.empty()) {
-    for (const auto& e : r.errors) fmt::print(stderr, "error: {}: {}\n", a.mesh, e);
-    return kExitDefect;
-  }
-  for (const auto& w : r.warnings) fmt::print(stderr, "warning: {}: {}\n", a.mesh, w);
-  if (std::isnan(a.draft) == std::isnan(a.waterline_z)) throw InputError("give exactly one of --draft and --waterline-z");
-  if (!std::isnan(a.draft) && !(a.draft > 0)) throw InputError("--draft must be positive");
+  const double zw = waterline_from_args(a.draft, a.waterline_z);
   if (!(a.rho > 0) || !std::isfinite(a.rho)) throw InputError("--rho must be a positive density in kg/m^3");
-  const double zw = std::isnan(a.draft) ? a.waterline_z : r.bounding_box[0].z() + a.draft;
+  const TriangleMesh mesh = load_hull(a.mesh, a.frame, zw);
   HydrostaticsOptions opt;
   opt.rho_kg_m3 = a.rho;
   if (!std::isnan(a.lpp)) {
     if (!(a.lpp > 0)) throw InputError("--lpp must be positive");
     opt.lpp_m = a.lpp;
   }
-  const Hydrostatics h = compute_hydrostatics(lm.mesh, zw, opt);
+  const Hydrostatics h = compute_hydrostatics(mesh, zw, opt);
+  warn_design_frame(a.mesh, mesh, h, opt.lpp_m.has_value());
   if (a.json) {
     nlohmann::json j = {
         {"file", a.mesh},
         {"conventions", "docs/conventions.md (mesh frame: x forward, y to port, z up; metres)"},
         {"waterline_z_m", h.waterline_z_m},
         {"draft_m", h.draft_m},
+        {"draft_from", "the baseline z = 0 of the design frame"},
+        {"lowest_point_z_m", h.keel_z_m},
         {"rho_kg_m3", h.rho_kg_m3},
         {"volume_m3", h.volume_m3},
         {"displacement_t", h.displacement_t},
         {"center_of_buoyancy_m", {h.center_of_buoyancy_m.x(), h.center_of_buoyancy_m.y(), h.center_of_buoyancy_m.z()}},
-        {"kb_m", h.center_of_buoyancy_m.z() - r.bounding_box[0].z()},
+        {"kb_m", h.kb_m},
         {"waterplane_area_m2", h.waterplane_area_m2},
         {"center_of_flotation_m", {h.center_of_flotation_m.x(), h.center_of_flotation_m.y()}},
         {"bm_transverse_m", h.bm_transverse_m},
@@ -142,22 +149,23 @@ int run_hydrostatics(const HydroArgs& a) {
     std::cout << j.dump(2) << "\n";
     return kExitOk;
   }
-  const double zk = r.bounding_box[0].z();
+  // Six significant digits, so that a model-scale hull keeps its digits (0.826712 m^3, not 0.83).
+  auto g6 = [](double v) { return fmt::format("{:.6g}", v); };
   fmt::print("hydrostatics of {} (frame and units: docs/conventions.md)\n", a.mesh);
-  fmt::print("  waterline z          {:12.4f} m   (draft {:.4f} m above the lowest point z = {:.4f} m)\n", zw, h.draft_m, zk);
-  fmt::print("  volume               {:12.2f} m^3\n", h.volume_m3);
-  fmt::print("  displacement         {:12.2f} t    (rho = {} kg/m^3)\n", h.displacement_t, h.rho_kg_m3);
-  fmt::print("  centre of buoyancy   x {:.4f}  y {:.4f}  z {:.4f} m   (KB {:.4f} m)\n", h.center_of_buoyancy_m.x(),
-             h.center_of_buoyancy_m.y(), h.center_of_buoyancy_m.z(), h.center_of_buoyancy_m.z() - zk);
-  fmt::print("  waterplane area      {:12.2f} m^2\n", h.waterplane_area_m2);
-  fmt::print("  centre of flotation  x {:.4f}  y {:.4f} m\n", h.center_of_flotation_m.x(), h.center_of_flotation_m.y());
-  fmt::print("  BM transverse        {:12.4f} m    KM {:.4f} m\n", h.bm_transverse_m, h.km_transverse_m);
-  fmt::print("  BM longitudinal      {:12.4f} m    KM {:.4f} m\n", h.bm_longitudinal_m, h.km_longitudinal_m);
-  fmt::print("  waterline length     {:12.4f} m    (x {:.4f} .. {:.4f})\n", h.waterline_length_m, h.waterline_x_min_m,
-             h.waterline_x_max_m);
-  fmt::print("  waterline breadth    {:12.4f} m\n", h.waterline_breadth_m);
-  fmt::print("  wetted surface       {:12.2f} m^2\n", h.wetted_surface_m2);
-  fmt::print("  coefficients on L = {:.4f} m ({}):  Cb {:.4f}  Cm {:.4f}  Cw {:.4f}  Cp {:.4f}\n", h.reference_length_m,
+  fmt::print("  waterline z          {:>12} m    (draft above the baseline z = 0; lowest point z = {})\n", g6(zw), g6(h.keel_z_m));
+  fmt::print("  volume               {:>12} m^3\n", g6(h.volume_m3));
+  fmt::print("  displacement         {:>12} t    (rho = {} kg/m^3)\n", g6(h.displacement_t), h.rho_kg_m3);
+  fmt::print("  centre of buoyancy   x {}  y {}  z {} m   (KB {} m)\n", g6(h.center_of_buoyancy_m.x()),
+             g6(h.center_of_buoyancy_m.y()), g6(h.center_of_buoyancy_m.z()), g6(h.kb_m));
+  fmt::print("  waterplane area      {:>12} m^2\n", g6(h.waterplane_area_m2));
+  fmt::print("  centre of flotation  x {}  y {} m\n", g6(h.center_of_flotation_m.x()), g6(h.center_of_flotation_m.y()));
+  fmt::print("  BM transverse        {:>12} m    KM {} m\n", g6(h.bm_transverse_m), g6(h.km_transverse_m));
+  fmt::print("  BM longitudinal      {:>12} m    KM {} m\n", g6(h.bm_longitudinal_m), g6(h.km_longitudinal_m));
+  fmt::print("  waterline length     {:>12} m    (x {} .. {})\n", g6(h.waterline_length_m), g6(h.waterline_x_min_m),
+             g6(h.waterline_x_max_m));
+  fmt::print("  waterline breadth    {:>12} m\n", g6(h.waterline_breadth_m));
+  fmt::print("  wetted surface       {:>12} m^2\n", g6(h.wetted_surface_m2));
+  fmt::print("  coefficients on L = {} m ({}):  Cb {:.4f}  Cm {:.4f}  Cw {:.4f}  Cp {:.4f}\n", g6(h.reference_length_m),
              opt.lpp_m ? "Lpp, midship at x = 0" : "waterline length", h.block_coefficient, h.midship_coefficient,
              h.waterplane_coefficient, h.prismatic_coefficient);
   return kExitOk;
@@ -218,6 +226,8 @@ void add_mesh_commands(CLI::App& app, int& exit_code) {
   c->add_option("MESH", check->mesh, "mesh file (STL, OBJ, PLY, OFF, ... via assimp)")->required();
   check->frame.add_to(*c);
   c->add_flag("--no-repair", check->no_repair, "refuse inward normals instead of flipping them");
+  c->add_option("--draft", check->draft, "draft (m) above the baseline: defects wholly above this waterline are warnings");
+  c->add_option("--waterline-z", check->waterline_z, "waterline z (m), instead of --draft");
   c->add_flag("--json", check->json, "print the report as JSON");
   c->add_option("-o,--output", check->output, "write the welded (and repaired) mesh in the design frame (.stl .obj .ply .off)");
   c->callback([check, &exit_code] { exit_code = run_check(*check); });
@@ -226,7 +236,7 @@ void add_mesh_commands(CLI::App& app, int& exit_code) {
   auto* h = app.add_subcommand("hydrostatics", "volume, centres, waterplane, BM, KM and form coefficients at a draft");
   h->add_option("MESH", hydro->mesh, "mesh file")->required();
   hydro->frame.add_to(*h);
-  h->add_option("--draft", hydro->draft, "draft (m) above the lowest point of the hull");
+  h->add_option("--draft", hydro->draft, "draft (m) above the baseline z = 0 (= the waterline z)");
   h->add_option("--waterline-z", hydro->waterline_z, "waterline height z (m) in the mesh frame, instead of --draft");
   h->add_option("--rho", hydro->rho, "water density (kg/m^3)")->capture_default_str();
   h->add_option("--lpp", hydro->lpp, "length between perpendiculars (m) for Cb and Cw; midship section at x = 0");

@@ -8,6 +8,7 @@
 #include "apps/cli_common.h"
 #include "apps/commands.h"
 #include "geometry/atomic_file.h"
+#include "geometry/hydrostatics.h"
 #include "geometry/mesh_check.h"
 #include "geometry/mesh_io.h"
 #include "geometry/slicing.h"
@@ -35,8 +36,9 @@ int run_offsets(const OffsetsArgs& a) {
     throw InputError("--format must be native, csv or pdstrip, not '" + a.format + "'");
   if (a.spacing != "uniform" && a.spacing != "cosine") throw InputError("--spacing must be uniform or cosine");
   if (a.waterlines < 2 || a.waterlines > 50) throw InputError("--waterlines must be from 2 to 50");
-  const TriangleMesh mesh = load_hull(a.mesh, a.frame);
-  const double zw = waterline_from_args(mesh, a.draft, a.waterline_z);
+  const double zw = waterline_from_args(a.draft, a.waterline_z);
+  const TriangleMesh mesh = load_hull(a.mesh, a.frame, zw);
+  warn_design_frame(a.mesh, mesh, compute_hydrostatics(mesh, zw), false);
   SlicingOptions opt;
   opt.drift_deg = a.drift;
   opt.waterline_z_m = zw;
@@ -85,29 +87,12 @@ int run_svg(const SvgArgs& a) {
 
 }  // namespace
 
-TriangleMesh load_hull(const std::string& path, const FrameArgs& frame) {
-  LoadedMesh lm = load_mesh(path, frame.frame());
-  MeshCheckOptions copt;
-  copt.test_self_intersections = false;
-  const MeshReport r = check_mesh(lm.mesh, copt);
-  for (const auto& w : r.warnings) fmt::print(stderr, "warning: {}: {}\n", path, w);
-  if (!r.errors.empty()) throw InputError(path + ": " + r.errors.front() + " (run 'driftstrip check' for the full report)");
-  return std::move(lm.mesh);
-}
-
-double waterline_from_args(const TriangleMesh& mesh, double draft, double waterline_z) {
-  if (std::isnan(draft) == std::isnan(waterline_z)) throw InputError("give exactly one of --draft and --waterline-z");
-  if (!std::isnan(draft) && !(draft > 0)) throw InputError("--draft must be positive");
-  const double zk = bounding_box(mesh)[0].z();
-  return std::isnan(draft) ? waterline_z : zk + draft;
-}
-
 void add_offset_commands(CLI::App& app, int& exit_code) {
   auto oa = std::make_shared<OffsetsArgs>();
   auto* o = app.add_subcommand("offsets", "cut a hull at a drift angle across its direction of travel: the New Offset Table");
   o->add_option("MESH", oa->mesh, "hull mesh")->required();
   oa->frame.add_to(*o);
-  o->add_option("--draft", oa->draft, "draft (m) above the lowest point");
+  o->add_option("--draft", oa->draft, "draft (m) above the baseline z = 0 (the waterline z)");
   o->add_option("--waterline-z", oa->waterline_z, "waterline z (m) in the mesh frame, instead of --draft");
   o->add_option("--drift", oa->drift, "drift angle beta (deg), > 0: velocity to port of the bow")->capture_default_str();
   o->add_option("--stations", oa->stations, "number of stations over the wetted length")->capture_default_str();

@@ -95,7 +95,7 @@ int run_solve(const SolveArgs& a) {
   // The hull: a mesh (cut at every drift angle of the case) or one offset table (its own cut).
   // Both give the hull-frame waterplane and volume data about (0, 0, waterline).
   TriangleMesh mesh;
-  double zw = 0, zk = 0, breadth = 0;
+  double zw = 0, breadth = 0;
   std::optional<Hydrostatics> h0;
   std::optional<OffsetTable> table;
   HydrostaticData hd;
@@ -116,19 +116,24 @@ int run_solve(const SolveArgs& a) {
       const auto hb = half_breadths(st, 0.0);
       if (!std::isnan(hb[0])) breadth = std::max(breadth, hb[0] + hb[1]);
     }
-    zk = -c.draft_m;  // the table's z is from the waterline: the baseline lies a draft below it
   } else {
     FrameArgs fa;
     fa.units = c.units;
     fa.up = c.up;
-    mesh = load_hull(c.mesh_path, fa);
-    for (auto& v : mesh.vertices) v += c.translate_m;
-    zk = bounding_box(mesh)[0].z();
-    zw = zk + c.draft_m;
+    fa.translate = fmt::format("{:.17g},{:.17g},{:.17g}", c.translate_m.x(), c.translate_m.y(), c.translate_m.z());
+    fa.accept_defects = c.accept_defects;
+    zw = c.draft_m;  // the draft is measured from the baseline z = 0: it is the waterline z
+    mesh = load_hull(c.mesh_path, fa, zw);
     HydrostaticsOptions hopt;
     hopt.rho_kg_m3 = c.rho_kg_m3;
     hopt.lpp_m = c.lpp_m;
-    h0 = compute_hydrostatics(mesh, zw, hopt);
+    try {
+      h0 = compute_hydrostatics(mesh, zw, hopt);
+    } catch (const InputError& e) {
+      throw InputError(c.where("hull", c.key_lines.count("hull.waterline_z_m") ? "waterline_z_m" : "draft_m") + ": " + e.what() +
+                       " (mesh " + c.mesh_path + ")");
+    }
+    warn_design_frame(c.mesh_path, mesh, *h0, true);
     hd = hydrostatic_data(*h0, c.rho_kg_m3, c.g_m_s2);
     breadth = h0->waterline_breadth_m;
   }
@@ -138,14 +143,15 @@ int run_solve(const SolveArgs& a) {
   // GM_T = int y^2 dA / V + z_B - z_G about the centreline (C44 / (rho g V) for m = rho V).
   const double gm = (hd.int_y2_dA_m4 - hd.int_y_dA_m3 * hd.int_y_dA_m3 / hd.waterplane_area_m2) / volume + cob.z() - z_g;
   if (!(gm > 0))
-    throw InputError(c.case_path + ": [mass] kg_m = " + g17(c.kg_m) + " m is at or above the transverse metacentre (KM = " +
-                     g17(gm + c.kg_m) + " m): the ship is unstable (GM = " + g17(gm) + " m)");
+    throw UnusableInputError(c.where("mass", "kg_m") + " = " + g17(c.kg_m) +
+                             " m is at or above the transverse metacentre (KM = " + g17(gm + c.kg_m) +
+                             " m above the baseline): the ship is unstable (GM = " + g17(gm) + " m)");
   if (c.mass_kg) {
     // with a mass other than rho V the roll restoring is rho g (int y^2 dA + V z_B) - m g z_G
     const double c44 = c.rho_kg_m3 * c.g_m_s2 * (hd.int_y2_dA_m4 + volume * cob.z()) - *c.mass_kg * c.g_m_s2 * z_g;
     if (!(c44 > 0))
-      throw InputError(c.case_path + ": [mass] mass_kg = " + g17(*c.mass_kg) + " kg with kg_m = " + g17(c.kg_m) +
-                       " m leaves no roll restoring (C44 = " + g17(c44) + " N m): the ship is unstable");
+      throw UnusableInputError(c.where("mass", "mass_kg") + " = " + g17(*c.mass_kg) + " kg with kg_m = " + g17(c.kg_m) +
+                               " m leaves no roll restoring (C44 = " + g17(c44) + " N m): the ship is unstable");
     if (std::abs(*c.mass_kg / (c.rho_kg_m3 * volume) - 1) > 0.01)
       fmt::print(stderr, "warning: mass_kg differs from rho V = {:.6g} kg by more than 1 %: the ship does not float at the given draft\n",
                  c.rho_kg_m3 * volume);

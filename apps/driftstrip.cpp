@@ -30,6 +30,9 @@ int main(int argc, char** argv) {
   } catch (const Interrupted&) {
     fmt::print(stderr, "interrupted: no output was left behind\n");
     return 130;
+  } catch (const driftstrip::UnusableInputError& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
+    return kExitDefect;
   } catch (const driftstrip::InputError& e) {
     fmt::print(stderr, "error: {}\n", e.what());
     return kExitInput;

@@ -10,6 +10,7 @@ add_library(geometry_core STATIC
   mesh_writers.cpp
   offset_table.cpp
   segment_sweep.cpp
+  design_frame.cpp
   svg.cpp
 )
 target_include_directories(geometry_core PUBLIC ${PROJECT_SOURCE_DIR})

@@ -83,6 +83,10 @@ Hydrostatics compute_hydrostatics(const TriangleMesh& mesh, double zw, const Hyd
   if (zw <= bb[0].z())
     throw InputError("the waterline z = " + std::to_string(zw) +
                      " m is at or below the keel (lowest point z = " + std::to_string(bb[0].z()) + " m): give a positive draft");
+  if (zw <= 0)
+    throw InputError("the waterline z = " + std::to_string(zw) +
+                     " m is at or below the baseline z = 0: the draft is measured from the baseline of the design frame "
+                     "(docs/conventions.md); put the keel on z = 0 with --keel-to-zero, or move the mesh with --translate 0,0,DZ");
   if (zw >= bb[1].z())
     throw InputError("the waterline z = " + std::to_string(zw) + " m is at or above the top of the hull (z = " +
                      std::to_string(bb[1].z()) + " m): the draft is above the deck");
@@ -123,7 +127,13 @@ Hydrostatics compute_hydrostatics(const TriangleMesh& mesh, double zw, const Hyd
 
   Hydrostatics h;
   h.waterline_z_m = zw;
-  h.draft_m = zw - bb[0].z();
+  h.draft_m = zw;  // above the baseline z = 0, not above the lowest point (a dome is not draft)
+  h.keel_z_m = bb[0].z();
+  for (const auto& v : mesh.vertices)
+    if (v.z() == bb[0].z()) {
+      h.lowest_point_m = v;
+      break;
+    }
   h.rho_kg_m3 = opt.rho_kg_m3;
   h.volume_m3 = m.V;
   h.displacement_t = opt.rho_kg_m3 * m.V / 1000.0;
@@ -136,9 +146,9 @@ Hydrostatics compute_hydrostatics(const TriangleMesh& mesh, double zw, const Hyd
   h.waterplane_ixy_m4 = m.Axy - m.A * xf * yf;
   h.bm_transverse_m = h.waterplane_ixx_m4 / m.V;
   h.bm_longitudinal_m = h.waterplane_iyy_m4 / m.V;
-  const double kb = h.center_of_buoyancy_m.z() - bb[0].z();
-  h.km_transverse_m = kb + h.bm_transverse_m;
-  h.km_longitudinal_m = kb + h.bm_longitudinal_m;
+  h.kb_m = h.center_of_buoyancy_m.z();
+  h.km_transverse_m = h.kb_m + h.bm_transverse_m;
+  h.km_longitudinal_m = h.kb_m + h.bm_longitudinal_m;
   h.waterline_x_min_m = xmin;
   h.waterline_x_max_m = xmax;
   h.waterline_length_m = xmax - xmin;

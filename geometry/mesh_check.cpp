@@ -24,7 +24,35 @@ int find_root(std::vector<int>& parent, int i) {
   return i;
 }
 
+Eigen::Vector3d centroid(const TriangleMesh& m, int f) {
+  const auto& t = m.faces[f];
+  return (m.vertices[t[0]] + m.vertices[t[1]] + m.vertices[t[2]]) / 3.0;
+}
+
+std::string point_text(const Eigen::Vector3d& p) {
+  std::ostringstream s;
+  s.precision(6);
+  s << "(" << p.x() << ", " << p.y() << ", " << p.z() << ")";
+  return s.str();
+}
+
+/// Record a defect: an error, or a warning when the user accepted its kind.
+void add_defect(MeshReport& r, const MeshCheckOptions& opt, MeshDefect d) {
+  if (std::find(opt.accept.begin(), opt.accept.end(), d.kind) != opt.accept.end()) {
+    r.warnings.push_back(d.message + " [accepted: --accept-defects " + d.kind + "]");
+    return;
+  }
+  r.errors.push_back(d.message + " (accept it with --accept-defects " + d.kind + " if it cannot change the answer)");
+  r.defects.push_back(std::move(d));
+}
+
 }  // namespace
+
+const std::vector<std::string>& mesh_defect_kinds() {
+  static const std::vector<std::string> kinds{"duplicate-faces", "non-manifold-edges", "inconsistent-orientation",
+                                              "inward-normals", "self-intersections"};
+  return kinds;
+}
 
 MeshReport check_mesh(TriangleMesh& mesh, const MeshCheckOptions& opt) {
   MeshReport r;
@@ -80,17 +108,39 @@ MeshReport check_mesh(TriangleMesh& mesh, const MeshCheckOptions& opt) {
   for (const auto& t : mesh.faces) roots.insert(find_root(parent, t[0]));
   r.connected_components = static_cast<int>(roots.size());
 
-  if (r.duplicate_faces > 0)
-    r.errors.push_back(std::to_string(r.duplicate_faces) +
-                       " duplicated faces: the export wrote some triangles twice; remove duplicates in the CAD tool");
+  for (const auto& k : opt.accept)
+    if (std::find(mesh_defect_kinds().begin(), mesh_defect_kinds().end(), k) == mesh_defect_kinds().end()) {
+      std::string known;
+      for (const auto& n : mesh_defect_kinds()) known += (known.empty() ? "" : ", ") + n;
+      throw InputError("--accept-defects: unknown defect '" + k + "' (known: " + known + ")");
+    }
+  if (r.duplicate_faces > 0) {
+    MeshDefect d{"duplicate-faces", r.duplicate_faces, "", {}, {}};
+    for (std::size_t i = 1; i < face_keys.size() && d.points.size() < 5; ++i)
+      if (face_keys[i] == face_keys[i - 1]) {
+        const auto& k = face_keys[i];
+        d.points.push_back((mesh.vertices[k[0]] + mesh.vertices[k[1]] + mesh.vertices[k[2]]) / 3.0);
+      }
+    d.message = std::to_string(r.duplicate_faces) + " duplicated faces (the first near " + point_text(d.points.front()) +
+                "): the export wrote some triangles twice; remove duplicates in the CAD tool";
+    add_defect(r, opt, std::move(d));
+  }
   if (r.non_manifold_edges > 0)
-    r.errors.push_back(std::to_string(r.non_manifold_edges) +
-                       " non-manifold edges (three or more faces on one edge): the hull surface must be a single sheet; "
-                       "remove internal faces or duplicated shells");
+    add_defect(r, opt,
+               {"non-manifold-edges", r.non_manifold_edges,
+                std::to_string(r.non_manifold_edges) +
+                    " non-manifold edges (three or more faces on one edge): the hull surface must be a single sheet; "
+                    "remove internal faces or duplicated shells",
+                {},
+                {}});
   if (r.inconsistent_edges > 0)
-    r.errors.push_back(std::to_string(r.inconsistent_edges) +
-                       " edges where neighbouring faces have opposite orientation: re-orient the faces consistently "
-                       "(e.g. 'unify normals' in the CAD or mesh tool)");
+    add_defect(r, opt,
+               {"inconsistent-orientation", r.inconsistent_edges,
+                std::to_string(r.inconsistent_edges) +
+                    " edges where neighbouring faces have opposite orientation: re-orient the faces consistently "
+                    "(e.g. 'unify normals' in the CAD or mesh tool)",
+                {},
+                {}});
   if (r.degenerate_faces > 0)
     r.warnings.push_back(std::to_string(r.degenerate_faces) +
                          " degenerate (zero-area) faces: they carry no area and are ignored");
@@ -125,7 +175,7 @@ MeshReport check_mesh(TriangleMesh& mesh, const MeshCheckOptions& opt) {
       r.signed_volume_m3 = -r.signed_volume_m3;
       r.warnings.push_back("the face normals pointed into the hull; they were flipped");
     } else {
-      r.errors.push_back("the face normals point into the hull: flip them (or run without --no-repair)");
+      add_defect(r, opt, {"inward-normals", 1, "the face normals point into the hull: flip them (or run without --no-repair)", {}, {}});
     }
   }
 
@@ -137,9 +187,47 @@ MeshReport check_mesh(TriangleMesh& mesh, const MeshCheckOptions& opt) {
       std::vector<std::pair<SurfaceMesh::Face_index, SurfaceMesh::Face_index>> pairs;
       PMP::self_intersections(sm, std::back_inserter(pairs));
       r.self_intersections = static_cast<int>(pairs.size());
-      if (!pairs.empty())
-        r.errors.push_back(std::to_string(pairs.size()) +
-                           " pairs of intersecting faces: the surface crosses itself; repair the mesh before use");
+      // add_face keeps the order of mesh.faces, so a Surface_mesh face index is our face index.
+      MeshDefect wet{"self-intersections", 0, "", {}, {}};
+      int dry = 0;
+      double dry_z_min = INFINITY;
+      for (const auto& [fa, fb] : pairs) {
+        const int a = static_cast<int>(fa.idx()), b = static_cast<int>(fb.idx());
+        auto face_z_min = [&](int f) {
+          const auto& t = mesh.faces[f];
+          return std::min({mesh.vertices[t[0]].z(), mesh.vertices[t[1]].z(), mesh.vertices[t[2]].z()});
+        };
+        const double zmin = std::min(face_z_min(a), face_z_min(b));
+        if (opt.waterline_z_m && zmin > *opt.waterline_z_m) {
+          ++dry;
+          dry_z_min = std::min(dry_z_min, zmin);
+          continue;
+        }
+        ++wet.count;
+        if (wet.faces.size() < 10) {
+          wet.faces.insert(wet.faces.end(), {a, b});
+          wet.points.push_back(centroid(mesh, a));
+          wet.points.push_back(centroid(mesh, b));
+        }
+      }
+      if (dry > 0) {
+        std::ostringstream m;
+        m << dry << " pairs of intersecting faces above the waterline (the lowest at z = " << dry_z_min
+          << " m): they change neither the hydrostatics nor the sections";
+        r.warnings.push_back(m.str());
+      }
+      if (wet.count > 0) {
+        std::ostringstream m;
+        m << wet.count << " pairs of intersecting faces" << (opt.waterline_z_m ? " reaching below the waterline" : "")
+          << ": the surface crosses itself, which counts volume twice; faces";
+        for (std::size_t i = 0; i + 1 < wet.faces.size() && i < 6; i += 2)
+          m << (i ? "; " : " ") << wet.faces[i] << " at " << point_text(wet.points[i]) << " and " << wet.faces[i + 1] << " at "
+            << point_text(wet.points[i + 1]);
+        if (wet.count > 3) m << "; ...";
+        m << " ('driftstrip check --json' lists them); repair the mesh before use";
+        wet.message = m.str();
+        add_defect(r, opt, std::move(wet));
+      }
     } else {
       r.warnings.push_back("vertices shared by separate fans of faces (pinched vertices): self-intersection test skipped");
     }

@@ -6,10 +6,24 @@
 /// compile CGAL.
 #include "geometry/triangle_mesh.h"
 
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace driftstrip {
+
+/// One defect that makes a mesh unusable as a hull unless the user accepts it by name.
+struct MeshDefect {
+  std::string kind;                    ///< the name --accept-defects takes: "self-intersections", "duplicate-faces",
+                                       ///< "non-manifold-edges", "inconsistent-orientation", "inward-normals"
+  int count = 0;                       ///< how many faces, edges or pairs
+  std::string message;                 ///< what, how many, where, and the fix
+  std::vector<int> faces;              ///< #P faces involved (the first few), indices into the welded mesh
+  std::vector<Eigen::Vector3d> points;  ///< #P their centroids (m, mesh frame)
+};
+
+/// Names of the defects check_mesh reports (the values --accept-defects takes).
+const std::vector<std::string>& mesh_defect_kinds();
 
 /// What check_mesh found.
 struct MeshReport {
@@ -25,14 +39,20 @@ struct MeshReport {
   int self_intersections = 0;         ///< pairs of faces that intersect other than at shared edges/vertices; -1 when not tested
   double signed_volume_m3 = 0;        ///< > 0: outward, < 0: inward normals
   bool inverted = false;              ///< normals point inward
-  std::vector<std::string> errors;    ///< defects that make the hull unusable, each with the fix
-  std::vector<std::string> warnings;  ///< defects that were tolerated or repaired
+  std::vector<MeshDefect> defects;    ///< defects that make the hull unusable (not accepted), with where they are
+  std::vector<std::string> errors;    ///< the messages of `defects` and of fatal input faults, each with the fix
+  std::vector<std::string> warnings;  ///< defects that were tolerated, accepted or repaired
 };
 
 /// Options of check_mesh.
 struct MeshCheckOptions {
   bool test_self_intersections = true;  ///< O(F log F) with CGAL's AABB tree; skipped for non-manifold meshes
   bool repair_orientation = true;       ///< flip inward normals (with a warning) instead of an error
+  /// With a waterline, self-intersections of faces lying wholly above it are warnings: they change neither the
+  /// hydrostatics nor the sections (both use the hull below the waterline only).
+  std::optional<double> waterline_z_m;
+  /// Defect kinds (mesh_defect_kinds()) the user accepts: reported as warnings instead of errors.
+  std::vector<std::string> accept;
 };
 
 /// Check a welded mesh and, if asked, repair its global orientation in place.

@@ -170,7 +170,7 @@ OffsetTable slice_hull(const TriangleMesh& mesh, const SlicingOptions& opt) {
   t.source = opt.source;
   t.source_hash = mesh_hash(mesh);
   t.drift_deg = opt.drift_deg;
-  t.draft_m = opt.waterline_z_m - bb[0].z();
+  t.draft_m = opt.waterline_z_m;  // above the baseline z = 0 (docs/conventions.md), as the hydrostatics
   t.waterline_z_m = opt.waterline_z_m;
   t.spacing = opt.spacing == StationSpacing::Uniform ? "uniform" : "cosine";
   // Wetted extent along the track: submerged vertices and waterline crossings of edges.

@@ -10,14 +10,9 @@
 #include <string>
 #include <vector>
 
-namespace driftstrip {
+#include "geometry/errors.h"
 
-/// Error in user input (file, option or value): the message names the file, the line or element,
-/// and what was expected. The command line turns it into a message and exit status 2.
-class InputError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+namespace driftstrip {
 
 /// An indexed triangle mesh.
 struct TriangleMesh {

@@ -14,6 +14,7 @@ function(driftstrip_test name)
 endfunction()
 
 driftstrip_test(geometry_tests
+  geometry/design_frame_test.cpp
   geometry/hydrostatics_test.cpp
   geometry/loft_test.cpp
   geometry/mesh_check_test.cpp

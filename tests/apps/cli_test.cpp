@@ -12,6 +12,10 @@
 #include <string>
 #include <vector>
 
+#include "geometry/atomic_file.h"
+#include "geometry/mesh_io.h"
+#include "tests/geometry/test_meshes.h"
+
 namespace {
 
 struct RunResult {
@@ -207,15 +211,98 @@ TEST(Cli, OutputFolderWithATrailingSlashIsReplacedSafely) {
   EXPECT_EQ(dot.status, 2) << dot.out;
 }
 
+/// Write a mesh made in the test to TempDir()/name and return its path.
+std::string write_mesh(const std::string& name, const driftstrip::TriangleMesh& m) {
+  const std::string path = ::testing::TempDir() + "/" + name;
+  driftstrip::write_file_atomic(path, driftstrip::mesh_to_string(m, driftstrip::mesh_format_from_path(path)));
+  return path;
+}
+
+TEST(Cli, HullBelowTheBaselineKeepsTheDraftAndSaysSo) {
+  // A 100 x 10 m box whose bottom lies 0.5 m below the baseline (a skeg or dome would do the same): at
+  // --draft 4 the waterline is z = 4 (not 3.5 m above the lowest point), V = 100 * 10 * 4.5 = 4500 m^3.
+  driftstrip::TriangleMesh m = driftstrip::testing::box_mesh(100, 10, 8, 2, -50);
+  for (auto& v : m.vertices) v.z() -= 0.5;
+  const std::string path = write_mesh("driftstrip_below_baseline.stl", m);
+  const RunResult r = run("hydrostatics " + path + " --draft 4 --lpp 100");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("volume                       4500 m^3"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("KB 1.75 m"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("reaches 0.5 m below the baseline z = 0"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("--keel-to-zero"), std::string::npos) << r.out;
+  // with the keel moved to the baseline the same draft is 4 m of box
+  const RunResult k = run("hydrostatics " + path + " --draft 4 --lpp 100 --keel-to-zero");
+  EXPECT_NE(k.out.find("volume                       4000 m^3"), std::string::npos) << k.out;
+  EXPECT_EQ(k.out.find("below the baseline"), std::string::npos) << k.out;
+}
+
+TEST(Cli, OriginAtTheSternIsNamedWithTheFix) {
+  const std::string path = write_mesh("driftstrip_stern_origin.stl", driftstrip::testing::box_mesh(120, 12, 8, 2, 0.0));
+  const RunResult r = run("hydrostatics " + path + " --draft 4 --lpp 120");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("--translate -60,0,0"), std::string::npos) << r.out;
+  const RunResult o = run("offsets " + path + " --draft 4 --drift 5 --stations 8 -o " + ::testing::TempDir() + "/stern.off");
+  EXPECT_NE(o.out.find("--translate -60,0,0"), std::string::npos) << o.out;
+}
+
+TEST(Cli, EveryCommandRunsTheSameCheck) {
+  // Two boxes overlapping below the waterline: check refuses the mesh, and so do hydrostatics, offsets
+  // and solve (exit 1), naming faces and coordinates, unless the defect is accepted by name.
+  driftstrip::TriangleMesh m = driftstrip::testing::box_mesh(10, 2, 2, 1, -5);
+  const driftstrip::TriangleMesh b = driftstrip::testing::box_mesh(2, 1, 1, 1, -1);
+  const int n = static_cast<int>(m.vertices.size());
+  for (auto v : b.vertices) m.vertices.push_back(v + Eigen::Vector3d(0, 0.9, 0.5));
+  for (const auto& f : b.faces) m.faces.push_back({f[0] + n, f[1] + n, f[2] + n});
+  const std::string path = write_mesh("driftstrip_crossing.stl", m);
+  const RunResult c = run("check " + path);
+  EXPECT_EQ(c.status, 1) << c.out;
+  EXPECT_NE(c.out.find("pairs of intersecting faces"), std::string::npos) << c.out;
+  EXPECT_NE(c.out.find(" at ("), std::string::npos) << c.out;
+  const RunResult j = run("check " + path + " --json");
+  EXPECT_NE(j.out.find("\"kind\": \"self-intersections\""), std::string::npos) << j.out;
+  EXPECT_NE(j.out.find("\"centroids_m\""), std::string::npos) << j.out;
+  for (const std::string cmd : {"hydrostatics " + path + " --draft 1", "offsets " + path + " --draft 1 --stations 6"}) {
+    const RunResult r = run(cmd);
+    EXPECT_EQ(r.status, 1) << cmd << ": " << r.out;
+    EXPECT_NE(r.out.find("--accept-defects self-intersections"), std::string::npos) << r.out;
+  }
+  const RunResult ok = run("hydrostatics " + path + " --draft 1 --accept-defects self-intersections");
+  EXPECT_EQ(ok.status, 0) << ok.out;
+  EXPECT_NE(ok.out.find("[accepted: --accept-defects self-intersections]"), std::string::npos) << ok.out;
+  const RunResult unknown = run("hydrostatics " + path + " --draft 1 --accept-defects holes");
+  EXPECT_EQ(unknown.status, 2) << unknown.out;
+  EXPECT_NE(unknown.out.find("unknown defect 'holes'"), std::string::npos) << unknown.out;
+}
+
+TEST(Cli, Dtmb5415AtItsDesignDraft) {
+  // SOURCES.md of the optional hull collection (section 3), at T = 6.15 m above the baseline: V 8,386 m^3,
+  // KB 3.66 m, BMt 5.82 m; the sonar dome reaches z = -3.02 m, and the 8 crossing face pairs lie above z = 15.9 m.
+  const std::string path = std::string(DRIFTSTRIP_SHARED_DIR) + "/hulls/dtmb5415_fullscale_navaltoolbox.stl";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "optional external hull not present: " << path;
+  const RunResult r = run("hydrostatics " + path + " --draft 6.15 --json");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("\"volume_m3\": 8386.4"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"kb_m\": 3.66"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("3.023 m below the baseline"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("above the waterline"), std::string::npos) << r.out;
+}
+
 TEST(Cli, BadCaseFilesNameTheKeyAndLeaveNoOutput) {
   struct Bad {
     std::string from, to, expect;
+    int status = 2;  // 2 bad input; 1 understood but unusable (docs/conventions.md)
   };
   const std::vector<Bad> cases = {
       {"draft_m = 0.1875", "", "draft_m: missing"},
+      {"kg_m = 0.12", "kg_M = 0.12", "kg_m: missing: the height of the centre of gravity above the baseline (m) (line 6 has the "
+                                     "unknown key 'kg_M': did you mean 'kg_m'?)"},
+      {"froude = [0.2]", "frode = [0.2]", "did you mean 'froude'?"},
+      {"stations = 8", "stations = 8\npanel = 30", "unknown key 'panel': did you mean 'panels'?"},
+      {"draft_m = 0.1875", "draft_m = 0.5", "bad.toml:3: [hull] draft_m: the waterline z = 0.500000 m is at or above the top"},
+      {"draft_m = 0.1875", "waterline_z_m = 0.1875\ndraft_m = 0.1875", "give draft_m or waterline_z_m, not both"},
       {"draft_m = 0.1875", "draft_m = -1", "draft_m: must be positive"},
       {"draft_m = 0.1875", "draft_m = \"deep\"", "expected a number"},
-      {"kg_m = 0.12", "kg_m = 0.5", "metacentre"},
+      {"kg_m = 0.12", "kg_m = 0.5", "bad.toml:6: [mass] kg_m = 0.5 m is at or above the transverse metacentre", 1},
       {"froude = [0.2]", "froude = []", "the list is empty"},
       {"stations = 8", "stations = 8\nstatoins = 9", "unknown key 'statoins'"},
       {"[environment]", "[enviroment]", "unknown table or key 'enviroment'"},
@@ -228,7 +315,7 @@ TEST(Cli, BadCaseFilesNameTheKeyAndLeaveNoOutput) {
     std::filesystem::remove_all(out);
     const std::string path = write_case("bad.toml", c.from, c.to);
     const RunResult r = run("solve " + path + " -o " + out);
-    EXPECT_EQ(r.status, 2) << c.to << ": " << r.out;
+    EXPECT_EQ(r.status, c.status) << c.to << ": " << r.out;
     EXPECT_NE(r.out.find(c.expect), std::string::npos) << c.to << ": " << r.out;
     EXPECT_NE(r.out.find("bad.toml"), std::string::npos) << r.out;
     EXPECT_FALSE(std::filesystem::exists(out)) << c.to;
