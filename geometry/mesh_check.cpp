@@ -185,36 +185,30 @@ MeshReport check_mesh(TriangleMesh& mesh, const MeshCheckOptions& opt) {
     SurfaceMesh sm;
     if (cgal::to_surface_mesh(mesh, sm)) {
       std::vector<std::pair<SurfaceMesh::Face_index, SurfaceMesh::Face_index>> pairs;
-      PMP::self_intersections(sm, std::back_inserter(pairs));
+      if (opt.waterline_z_m) {
+        // Only faces reaching below the waterline can change the answer: test those alone (half of the
+        // SR108's faces, half the time of the test).
+        std::vector<SurfaceMesh::Face_index> wet;
+        for (int f = 0; f < r.triangles; ++f) {
+          const auto& t = mesh.faces[f];
+          if (std::min({mesh.vertices[t[0]].z(), mesh.vertices[t[1]].z(), mesh.vertices[t[2]].z()}) < *opt.waterline_z_m)
+            wet.push_back(SurfaceMesh::Face_index(static_cast<SurfaceMesh::size_type>(f)));
+        }
+        PMP::self_intersections(wet, sm, std::back_inserter(pairs));
+      } else {
+        PMP::self_intersections(sm, std::back_inserter(pairs));
+      }
       r.self_intersections = static_cast<int>(pairs.size());
       // add_face keeps the order of mesh.faces, so a Surface_mesh face index is our face index.
       MeshDefect wet{"self-intersections", 0, "", {}, {}};
-      int dry = 0;
-      double dry_z_min = INFINITY;
       for (const auto& [fa, fb] : pairs) {
         const int a = static_cast<int>(fa.idx()), b = static_cast<int>(fb.idx());
-        auto face_z_min = [&](int f) {
-          const auto& t = mesh.faces[f];
-          return std::min({mesh.vertices[t[0]].z(), mesh.vertices[t[1]].z(), mesh.vertices[t[2]].z()});
-        };
-        const double zmin = std::min(face_z_min(a), face_z_min(b));
-        if (opt.waterline_z_m && zmin > *opt.waterline_z_m) {
-          ++dry;
-          dry_z_min = std::min(dry_z_min, zmin);
-          continue;
-        }
         ++wet.count;
         if (wet.faces.size() < 10) {
           wet.faces.insert(wet.faces.end(), {a, b});
           wet.points.push_back(centroid(mesh, a));
           wet.points.push_back(centroid(mesh, b));
         }
-      }
-      if (dry > 0) {
-        std::ostringstream m;
-        m << dry << " pairs of intersecting faces above the waterline (the lowest at z = " << dry_z_min
-          << " m): they change neither the hydrostatics nor the sections";
-        r.warnings.push_back(m.str());
       }
       if (wet.count > 0) {
         std::ostringstream m;

@@ -48,8 +48,8 @@ struct MeshReport {
 struct MeshCheckOptions {
   bool test_self_intersections = true;  ///< O(F log F) with CGAL's AABB tree; skipped for non-manifold meshes
   bool repair_orientation = true;       ///< flip inward normals (with a warning) instead of an error
-  /// With a waterline, self-intersections of faces lying wholly above it are warnings: they change neither the
-  /// hydrostatics nor the sections (both use the hull below the waterline only).
+  /// With a waterline, only faces reaching below it are tested for self-intersections: crossings of faces
+  /// wholly above it change neither the hydrostatics nor the sections (both use the hull below it only).
   std::optional<double> waterline_z_m;
   /// Defect kinds (mesh_defect_kinds()) the user accepts: reported as warnings instead of errors.
   std::vector<std::string> accept;

@@ -276,7 +276,8 @@ TEST(Cli, EveryCommandRunsTheSameCheck) {
 
 TEST(Cli, Dtmb5415AtItsDesignDraft) {
   // SOURCES.md of the optional hull collection (section 3), at T = 6.15 m above the baseline: V 8,386 m^3,
-  // KB 3.66 m, BMt 5.82 m; the sonar dome reaches z = -3.02 m, and the 8 crossing face pairs lie above z = 15.9 m.
+  // KB 3.66 m, BMt 5.82 m; the sonar dome reaches z = -3.02 m, and the 8 crossing face pairs lie above z = 15.9 m,
+  // so at this draft they are not tested.
   const std::string path = std::string(DRIFTSTRIP_SHARED_DIR) + "/hulls/dtmb5415_fullscale_navaltoolbox.stl";
   if (!std::filesystem::exists(path)) GTEST_SKIP() << "optional external hull not present: " << path;
   const RunResult r = run("hydrostatics " + path + " --draft 6.15 --json");
@@ -284,7 +285,10 @@ TEST(Cli, Dtmb5415AtItsDesignDraft) {
   EXPECT_NE(r.out.find("\"volume_m3\": 8386.4"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("\"kb_m\": 3.66"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("3.023 m below the baseline"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("above the waterline"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("intersecting"), std::string::npos) << r.out;
+  const RunResult c = run("check " + path);  // without a waterline every face counts
+  EXPECT_EQ(c.status, 1) << c.out;
+  EXPECT_NE(c.out.find("8 pairs of intersecting faces"), std::string::npos) << c.out;
 }
 
 TEST(Cli, BadCaseFilesNameTheKeyAndLeaveNoOutput) {
