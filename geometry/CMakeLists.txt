@@ -17,7 +17,7 @@ target_include_directories(geometry_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(geometry_core PUBLIC Eigen3::Eigen)
 
 add_library(geometry_io STATIC mesh_io.cpp)
-target_link_libraries(geometry_io PUBLIC geometry_core PRIVATE assimp::assimp)
+target_link_libraries(geometry_io PUBLIC geometry_core PRIVATE assimp::assimp ZLIB::ZLIB)
 
 add_library(geometry_cgal STATIC mesh_check.cpp slicing.cpp)
 target_link_libraries(geometry_cgal PUBLIC geometry_core PRIVATE CGAL::CGAL)

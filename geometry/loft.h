@@ -25,7 +25,7 @@ struct SectionOffsets {
 
 /// Read a VERES section geometry file (.mgf): name, three blank lines, Lpp, then blocks to the end of the file, each with its
 /// section number, x (from Lpp/2, POSITIVE AFT), point count n and n pairs "y z" from the top down
-/// (../shared/hulls/SOURCES.md). x is turned into the design frame (x forward).
+/// (meshes/README.md). x is turned into the design frame (x forward).
 /// @throws InputError naming the file, the line and what was expected
 SectionOffsets read_mgf(const std::string& path);
 

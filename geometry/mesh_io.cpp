@@ -5,13 +5,44 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <zlib.h>
+
 #include <filesystem>
+#include <fstream>
 #include <functional>
 
 namespace driftstrip {
+namespace fs = std::filesystem;
+namespace {
+
+/// True when the file starts with the gzip magic bytes 1f 8b (RFC 1952, section 2.3.1).
+bool is_gzip(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  unsigned char m[2] = {0, 0};
+  in.read(reinterpret_cast<char*>(m), 2);
+  return in.gcount() == 2 && m[0] == 0x1f && m[1] == 0x8b;
+}
+
+/// The whole inflated content of a gzip file. @throws InputError naming the file when it is truncated or corrupt
+std::string gunzip(const std::string& path) {
+  gzFile f = gzopen(path.c_str(), "rb");
+  if (!f) throw InputError(path + ": cannot open the gzip file");
+  std::string out;
+  char buf[1 << 16];
+  int n;
+  while ((n = gzread(f, buf, sizeof buf)) > 0) out.append(buf, static_cast<std::size_t>(n));
+  int err = Z_OK;
+  const char* msg = gzerror(f, &err);
+  const std::string what = (n < 0 || (err != Z_OK && err != Z_STREAM_END)) ? std::string(msg ? msg : "read error") : "";
+  gzclose(f);
+  if (!what.empty()) throw InputError(path + ": the gzip file is corrupt or truncated (" + what + "): gunzip it and check it");
+  if (out.empty()) throw InputError(path + ": the gzip file holds no data, expected a triangle mesh");
+  return out;
+}
+
+}  // namespace
 
 LoadedMesh load_mesh(const std::string& path, const MeshFrame& frame) {
-  namespace fs = std::filesystem;
   std::error_code ec;
   if (!fs::exists(path, ec)) throw InputError(path + ": no such file");
   if (fs::is_directory(path, ec)) throw InputError(path + ": is a directory, expected a mesh file");
@@ -22,8 +53,20 @@ LoadedMesh load_mesh(const std::string& path, const MeshFrame& frame) {
   // per facet, which would keep the three corners of every facet apart. We weld ourselves.
   importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS, aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS |
                                                           aiComponent_COLORS | aiComponent_TEXCOORDS | aiComponent_MATERIALS);
-  const aiScene* scene =
-      importer.ReadFile(path, aiProcess_RemoveComponent | aiProcess_Triangulate | aiProcess_PreTransformVertices);
+  const unsigned flags = aiProcess_RemoveComponent | aiProcess_Triangulate | aiProcess_PreTransformVertices;
+  const aiScene* scene = nullptr;
+  std::string inflated;
+  if (is_gzip(path)) {
+    // hull.stl.gz: inflate in memory and let assimp read it by the inner file name's ending.
+    inflated = gunzip(path);
+    std::string inner = fs::path(path).stem().string();  // "hull.stl" of "hull.stl.gz"
+    const std::string hint = fs::path(inner).extension().string();
+    if (hint.size() < 2)
+      throw InputError(path + ": a gzip file whose name does not tell the mesh format: name it like hull.stl.gz or hull.obj.gz");
+    scene = importer.ReadFileFromMemory(inflated.data(), inflated.size(), flags, hint.c_str() + 1);
+  } else {
+    scene = importer.ReadFile(path, flags);
+  }
   if (!scene) throw InputError(path + ": cannot read a mesh: " + importer.GetErrorString());
 
   LoadedMesh out;

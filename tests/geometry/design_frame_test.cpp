@@ -26,8 +26,8 @@ TriangleMesh box_below_baseline(double L, double B, double D, double below) {
 
 TEST(DesignFrame, DraftKbKmFromTheBaselineNotTheLowestPoint) {
   // A 100 x 10 box reaching 0.5 m below the baseline, waterline z = 4 m: the wetted box is 4.5 m deep,
-  // V = 100 * 10 * 4.5, z_B = (4 - 0.5) / 2 = 1.75 m above the baseline; BM = B^2 / (12 * 4.5) (Rawson & Tupper,
-  // Basic Ship Theory, 5th ed., eq. 4.6: BM = I / V with I = L B^3 / 12).
+  // V = 100 * 10 * 4.5, z_B = (4 - 0.5) / 2 = 1.75 m above the baseline; BM = I / V = B^2 / (12 * 4.5) with the
+  // waterplane's second moment I = L B^3 / 12 (the metacentric radius of a box, e.g. Lewis 1988, PNA I, ch. 2).
   const TriangleMesh m = box_below_baseline(100, 10, 8, 0.5);
   const Hydrostatics h = compute_hydrostatics(m, 4.0);
   EXPECT_DOUBLE_EQ(h.draft_m, 4.0);

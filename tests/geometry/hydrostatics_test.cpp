@@ -105,7 +105,7 @@ TEST(Hydrostatics, WigleyConvergesToClosedForm) {
 }
 
 TEST(Hydrostatics, Sr108MatchesVeresDataCheck) {
-  // meshes/sr108.stl at T = 9.5 m against the VERES data check in ../shared/hulls/SOURCES.md
+  // meshes/sr108.stl at T = 9.5 m against the VERES data check of the MSS toolbox (meshes/README.md)
   // (input.hyd of the MSS toolbox): volume 24,009 m^3 (0.5 %), KB 5.207 m, LCB 2.547 m aft,
   // Awp 3,151 m^2, KMt 10.546 m (1 % each).
   const LoadedMesh lm = load_mesh(testing::source_path("meshes/sr108.stl"));
@@ -123,10 +123,10 @@ TEST(Hydrostatics, Sr108MatchesVeresDataCheck) {
 }
 
 TEST(Hydrostatics, Dtmb5415FromShared) {
-  // ../shared/hulls/SOURCES.md section 3, computed at z = 6.15 m: V 8,386 m^3, LCB 70.28 m from the
+  // Optional external hull (the shared hull collection's SOURCES.md, section 3), computed at z = 6.15 m: V 8,386 m^3, LCB 70.28 m from the
   // AP, Awp 2,093 m^2, KB 3.66 m, BMt 5.82 m (1 %).
   const std::string path = testing::shared_path("hulls/dtmb5415_fullscale_navaltoolbox.stl");
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << "no " << path;
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << "optional external hull not present (DTMB 5415 mesh): " << path;
   const LoadedMesh lm = load_mesh(path);
   const Hydrostatics h = compute_hydrostatics(lm.mesh, 6.15);
   EXPECT_NEAR(h.volume_m3 / 8386.0, 1.0, 0.01);
@@ -137,14 +137,11 @@ TEST(Hydrostatics, Dtmb5415FromShared) {
 }
 
 TEST(Hydrostatics, DtcModelFromShared) {
-  // ../shared/hulls/SOURCES.md section 2, at z = 0.244 m: V 0.8267 m^3, LCB x 2.930 m,
+  // Optional external hull (the shared hull collection's SOURCES.md, section 2), at z = 0.244 m: V 0.8267 m^3, LCB x 2.930 m,
   // Awp 4.339 m^2, KB 0.1345 m, BWL 0.8585 m (1 %).
   const std::string gz = testing::shared_path("hulls/dtc_duisburg_test_case_model_scale_openfoam.stl.gz");
-  if (!std::filesystem::exists(gz)) GTEST_SKIP() << "no " << gz;
-  const std::string stl = (std::filesystem::temp_directory_path() / "driftstrip_dtc_test.stl").string();
-  ASSERT_EQ(std::system(("gzip -dc '" + gz + "' > '" + stl + "'").c_str()), 0);
-  const LoadedMesh lm = load_mesh(stl);
-  std::filesystem::remove(stl);
+  if (!std::filesystem::exists(gz)) GTEST_SKIP() << "optional external hull not present (DTC model mesh): " << gz;
+  const LoadedMesh lm = load_mesh(gz);  // read in its gzip
   const Hydrostatics h = compute_hydrostatics(lm.mesh, 0.244);
   EXPECT_NEAR(h.volume_m3 / 0.8267, 1.0, 0.01);
   EXPECT_NEAR(h.center_of_buoyancy_m.x() / 2.930, 1.0, 0.01);

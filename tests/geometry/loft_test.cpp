@@ -7,7 +7,9 @@
 #include <set>
 #include <tuple>
 
+#include "geometry/atomic_file.h"
 #include "geometry/hydrostatics.h"
+#include "geometry/mesh_io.h"
 #include "geometry/mesh_check.h"
 #include "geometry/wigley.h"
 #include "tests/geometry/test_meshes.h"
@@ -30,7 +32,7 @@ TEST(Pchip, ReproducesDataAndStaysMonotone) {
 }
 
 TEST(Mgf, ParsesTheSr108File) {
-  const SectionOffsets off = read_mgf(testing::shared_path("hulls/s175_shipx_veres_sections.mgf"));
+  const SectionOffsets off = read_mgf(testing::source_path("meshes/s175_veres_sections.mgf"));
   EXPECT_EQ(off.name, "S175");
   EXPECT_DOUBLE_EQ(off.lpp_m, 175.0);
   ASSERT_EQ(off.sections.size(), 24u);
@@ -111,4 +113,12 @@ TEST(Loft, CsvOffsetsOfABoxGiveItsVolume) {
   EXPECT_THROW(parse_offsets_csv("x_m,y_m,z_m\n0,nan,1\n", "nan.csv"), InputError);
 }
 }  // namespace
+TEST(Loft, BundledSectionsGiveTheBundledMesh) {
+  // meshes/sr108.stl is what `driftstrip loft meshes/s175_veres_sections.mgf -o meshes/sr108.stl` makes (meshes/README.md):
+  // the project carries the data its reference mesh comes from, and the two cannot drift apart.
+  const SectionOffsets off = read_mgf(testing::source_path("meshes/s175_veres_sections.mgf"));
+  const std::string lofted = mesh_to_string(loft(off, LoftOptions{}), MeshFormat::StlBinary, off.name);
+  EXPECT_TRUE(lofted == read_file(testing::source_path("meshes/sr108.stl"))) << "regenerate meshes/sr108.stl as meshes/README.md says";
+}
+
 }  // namespace driftstrip

@@ -98,5 +98,29 @@ TEST(MeshIo, StlIsWelded) {
   EXPECT_EQ(lm.mesh.vertices.size(), 8u);
 }
 
+TEST(MeshIo, GzipCompressedMeshesAreRead) {
+  // hull.stl.gz and hull.obj.gz read as the inflated file does (zlib; gzip is RFC 1952); a corrupt
+  // or nameless gzip says what is wrong.
+  TempDir dir;
+  const TriangleMesh box = testing::box_mesh(2, 1, 1, 3);
+  for (const std::string name : {"box.stl", "box.obj"}) {
+    write_file_atomic(dir.file(name), mesh_to_string(box, mesh_format_from_path(name)));
+    ASSERT_EQ(std::system(("gzip -kf '" + dir.file(name) + "'").c_str()), 0);
+    const LoadedMesh plain = load_mesh(dir.file(name)), gz = load_mesh(dir.file(name + ".gz"));
+    EXPECT_EQ(gz.mesh.faces, plain.mesh.faces) << name;
+    EXPECT_EQ(gz.mesh.vertices, plain.mesh.vertices) << name;
+  }
+  const std::string gz = read_file(dir.file("box.stl.gz"));
+  write_file_atomic(dir.file("cut.stl.gz"), gz.substr(0, gz.size() / 2));
+  try {
+    load_mesh(dir.file("cut.stl.gz"));
+    ADD_FAILURE() << "a truncated gzip was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("corrupt or truncated"), std::string::npos) << e.what();
+  }
+  write_file_atomic(dir.file("hull.gz"), gz);
+  EXPECT_THROW(load_mesh(dir.file("hull.gz")), InputError);
+}
+
 }  // namespace
 }  // namespace driftstrip
