@@ -14,6 +14,9 @@
 
 namespace driftstrip::app {
 
+/// The program's version, printed by --version and written into summary.json.
+inline constexpr const char* kVersion = "0.2.0";
+
 constexpr int kExitOk = 0;
 constexpr int kExitDefect = 1;
 constexpr int kExitInput = 2;

@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -31,6 +32,7 @@ struct SectionArgs {
   bool no_removal = false;
   std::string output;
   std::vector<double> excitation_heading;
+  std::string excitation_output;
 };
 
 SectionGeometry build_geometry(const SectionArgs& a, std::string& what) {
@@ -89,14 +91,16 @@ int run_section(const SectionArgs& a) {
   opt.roll_axis_m = Eigen::Vector2d(axis.x(), axis.y());
   opt.remove_irregular_frequencies = !a.no_removal;
   const char* modes[3] = {"sway", "heave", "roll"};
+  // Each table in a file of its own that starts with its header row; what it holds goes to standard error.
+  fmt::print(stderr, "note: section coefficients per metre of length: {}; rho {}, g {}, roll axis ({}, {}), irregular-frequency "
+             "removal {}; docs/conventions.md\n", what, a.rho, a.g, axis.x(), axis.y(), a.no_removal ? "off" : "on");
+  if (!a.excitation_heading.empty())
+    fmt::print(stderr, "note: sectional exciting force per unit wave amplitude and length (N/m per m; roll N m/m per m, about the "
+               "roll axis); beam seas (90, 270): exact 2D diffraction; other headings: STF f_j + h_j at zero speed; phase lead on "
+               "the crest at the origin\n");
   std::ostringstream o;
-  o << "# driftstrip section coefficients per metre of length: " << what << "; rho " << a.rho << ", g " << a.g << ", roll axis ("
-    << axis.x() << ", " << axis.y() << "), irregular-frequency removal " << (a.no_removal ? "off" : "on")
-    << "; docs/conventions.md\n";
   o << "omega_rad_s,mode_i,mode_j,added_mass,damping\n";
   std::ostringstream x;
-  x << "# sectional exciting force per unit wave amplitude and length (N/m per m; roll N m/m per m, about the roll axis); beam "
-       "seas (90, 270): exact 2D diffraction; other headings: STF f_j + h_j at zero speed; phase lead on the crest at the origin\n";
   x << "omega_rad_s,heading_deg,mode,froude_krylov_re,froude_krylov_im,diffraction_re,diffraction_im,amplitude,phase_deg\n";
   for (double w : a.omega) {
     const RadiationSolution r = solve_radiation(geom, w, opt);
@@ -143,12 +147,22 @@ int run_section(const SectionArgs& a) {
                          std::abs(e.total(j)), std::arg(e.total(j)) * 180 / M_PI);
     }
   }
-  std::string text = o.str();
-  if (!a.excitation_heading.empty()) text += "\n" + x.str();
-  if (a.output.empty())
-    std::cout << text;
-  else
-    write_file_atomic(a.output, text);
+  if (a.output.empty()) {
+    std::cout << o.str();
+    if (!a.excitation_heading.empty()) std::cout << "\n" << x.str();  // on a terminal: both, one after the other
+  } else {
+    write_file_atomic(a.output, o.str());
+    if (!a.excitation_heading.empty()) {
+      // FILE.csv -> FILE_excitation.csv unless --excitation-output names it
+      std::filesystem::path xp = a.excitation_output;
+      if (xp.empty()) {
+        const std::filesystem::path op(a.output);
+        xp = op.parent_path() / (op.stem().string() + "_excitation" + op.extension().string());
+      }
+      write_file_atomic(xp.string(), x.str());
+      fmt::print(stderr, "wrote {} and {}\n", a.output, xp.string());
+    }
+  }
   return kExitOk;
 }
 
@@ -169,6 +183,8 @@ void add_section_command(CLI::App& app, int& exit_code) {
   s->add_option("--g", sa->g, "gravity (m/s^2)")->capture_default_str();
   s->add_flag("--no-irregular-removal", sa->no_removal, "do not remove irregular frequencies (for comparison)");
   s->add_option("--excitation-heading", sa->excitation_heading, "also the sectional exciting forces at these headings (deg; 90, 270: exact 2D diffraction)")->delimiter(',');
+  s->add_option("--excitation-output", sa->excitation_output,
+                "file of the exciting-force table (default: beside -o FILE.csv as FILE_excitation.csv)");
   s->add_option("-o,--output", sa->output, "CSV file (default: standard output)");
   s->callback([sa, &exit_code] { exit_code = run_section(*sa); });
 }

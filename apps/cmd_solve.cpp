@@ -62,6 +62,15 @@ double natural_period(SeakeepingSolver& s, int j, const Matrix5d& M, const Matri
   return 2 * M_PI / w;
 }
 
+/// Largest waterline breadth across the track over length along it for which the drift results are in the
+/// method's range: strip theory assumes a hull slender along the direction of travel (Newman 1978, as Ramli 2009
+/// ch. 1 states it); 1/3 is where ordinary strip theory is still used on full, beamy hulls (L/B about 3).
+constexpr double kMaxTravelBreadthRatio = 1.0 / 3.0;
+
+/// Relative floor of the phase: a response below this fraction of the largest nondimensional response of the
+/// same wave gets phase 0 (docs/formats.md#solve-outputs).
+constexpr double kPhaseFloor = 1e-9;
+
 std::string fmt_fr(double f) { return fmt::format("{:.3f}", f); }
 
 int run_solve(const SolveArgs& a) {
@@ -179,19 +188,26 @@ int run_solve(const SolveArgs& a) {
 
   std::ostringstream raos, exc, coef;
   const std::string keys = "drift_deg,heading_deg,froude,speed_m_s,omega_rad_s,omega_e_rad_s,wavelength_over_lpp,frame,mode,";
-  raos << "# driftstrip RAOs at the centre of gravity; amplitude m/m (translations) or rad/m (rotations), "
-          "amplitude_nondim per A or per kA; phase lead on the wave crest at the origin; docs/conventions.md\n"
-       << keys << "amplitude,phase_deg,amplitude_nondim\n";
-  exc << "# driftstrip exciting forces (N/m) and moments (N m/m) about the origin per wave amplitude; amplitude_nondim: "
-         "sway, heave / (rho g A L B), roll / (rho g A L B^2), pitch, yaw / (rho g A L^2 B); docs/conventions.md\n"
-      << keys << "amplitude,phase_deg,amplitude_nondim\n";
-  coef << "# driftstrip 3D added mass and damping, travel axes, about the origin (midship, waterline); SI; docs/conventions.md\n"
-       << "drift_deg,froude,speed_m_s,omega_e_rad_s,mode_i,mode_j,added_mass,damping\n";
+  // Every CSV starts with its header row (pandas.read_csv reads it as it is); what the columns mean is in
+  // summary.json ("files"), README.txt beside them and docs/formats.md.
+  raos << keys << "amplitude,phase_deg,amplitude_nondim\n";
+  exc << keys << "amplitude,phase_deg,amplitude_nondim\n";
+  coef << "drift_deg,froude,speed_m_s,omega_e_rad_s,mode_i,mode_j,added_mass,damping\n";
 
   const double B = breadth, L = c.lpp_m, rgA = c.rho_kg_m3 * c.g_m_s2;
   const double force_scale[5] = {rgA * L * B, rgA * L * B, rgA * L * B * B, rgA * L * L * B, rgA * L * L * B};
   nlohmann::json summary;
   summary["conventions"] = "docs/conventions.md";
+  summary["driftstrip_version"] = kVersion;
+  summary["files"] = {
+      {"raos.csv",
+       "motions at the centre of gravity per wave amplitude A: amplitude m/m (sway, heave) or rad/m (roll, pitch, yaw); "
+       "amplitude_nondim per A or per kA; phase_deg a lead on the wave crest at the origin (0 below 1e-9 of the wave's "
+       "largest response); frame travel or hull; overtaken waves at |omega_e| with conjugated amplitudes"},
+      {"excitation.csv",
+       "exciting forces (N/m) and moments (N m/m) about the origin per wave amplitude; amplitude_nondim: sway, heave / "
+       "(rho g A L B), roll / (rho g A L B^2), pitch, yaw / (rho g A L^2 B)"},
+      {"coefficients.csv", "3D added mass and damping, travel axes, about the origin (midship, waterline), SI"}};
   summary["case"] = c.case_path;
   summary["hull"] = c.mesh_path.empty() ? c.offsets_path : c.mesh_path;
   summary["hydrostatics"] = {
@@ -234,20 +250,55 @@ int run_solve(const SolveArgs& a) {
   std::vector<OffsetTable> tables;
   std::vector<std::string> table_labels;
   if (c.offsets) fs::create_directories(tmp / "offsets");
+  ProblemOptions po;
+  po.stations = c.stations;
+  po.panels = c.panels;
+  po.spacing = c.spacing == "cosine" ? StationSpacing::Cosine : StationSpacing::Uniform;
+  po.rho_kg_m3 = c.rho_kg_m3;
+  po.g_m_s2 = c.g_m_s2;
+  po.irregular_frequency_removal = c.irregular_frequency_removal;
+  po.roll_critical_fraction = c.roll_critical_fraction;
+  po.lpp_m = c.lpp_m;
+  po.source = c.mesh_path;
+  // Hull-frame mass and restoring: the natural periods are the ship's own. At zero speed the drift
+  // angle only turns the cut, and an oblique cut approximates the hull's own sections less well the
+  // larger beta (roll period 2.49 s at beta 0, 4.37 s from an 80-degree cut of the same Wigley hull):
+  // so they come from the hull cut across its own centreline, once for every drift angle of the case.
+  const Matrix5d M = rigid_body_mass_matrix(mh);
+  const Matrix5d C = hydrostatic_restoring(hd, mh);
+  auto natural_periods = [&](SeakeepingSolver& s, double beta) {
+    return nlohmann::json{{"heave", natural_period(s, 1, M, C, beta)},
+                          {"roll", natural_period(s, 2, M, C, beta)},
+                          {"pitch", natural_period(s, 3, M, C, beta)}};
+  };
+  nlohmann::json natural;
+  if (!table) {
+    SeakeepingSolver own(make_problem(mesh, zw, 0.0, mh, po));
+    natural = natural_periods(own, 0.0);
+  }
+  long overtaken = 0;
   for (double beta_deg : drift_deg) {
     const double beta = beta_deg * M_PI / 180.0;
-    ProblemOptions po;
-    po.stations = c.stations;
-    po.panels = c.panels;
-    po.spacing = c.spacing == "cosine" ? StationSpacing::Cosine : StationSpacing::Uniform;
-    po.rho_kg_m3 = c.rho_kg_m3;
-    po.g_m_s2 = c.g_m_s2;
-    po.irregular_frequency_removal = c.irregular_frequency_removal;
-    po.roll_critical_fraction = c.roll_critical_fraction;
-    po.lpp_m = c.lpp_m;
-    po.source = c.mesh_path;
     SeakeepingProblem p = table ? make_problem(*table, mh, po) : make_problem(mesh, zw, beta_deg, mh, po);
     for (const auto& n : p.table.notes) fmt::print(stderr, "note: drift {} deg: {}\n", beta_deg, n);
+    {
+      // Strip theory rests on a hull slender along the direction of travel (docs/theory.md, range of
+      // validity): the cut hull's waterline breadth across the track against its length along it.
+      double ymin = INFINITY, ymax = -INFINITY;
+      for (const auto& st : p.table.stations)
+        for (const auto& piece : st.pieces)
+          if (!piece.submerged && !piece.points.empty()) {
+            ymin = std::min({ymin, piece.points.front().x(), piece.points.back().x()});
+            ymax = std::max({ymax, piece.points.front().x(), piece.points.back().x()});
+          }
+      const double ratio = (ymax - ymin) / (p.table.x_max_m - p.table.x_min_m);
+      if (ratio > kMaxTravelBreadthRatio)
+        fmt::print(stderr,
+                   "warning: drift {} deg: the hull is {:.3g} times as wide across its track as it is long along it (above "
+                   "{:.3g}): strip theory's slenderness no longer holds and the drift results are outside the method's range "
+                   "(docs/theory.md, range of validity)\n",
+                   beta_deg, ratio, kMaxTravelBreadthRatio);
+    }
     if (c.offsets) {
       const std::string name = fmt::format("offsets/beta_{:g}.off", beta_deg);
       write_file_atomic((tmp / name).string(), offset_table_to_text(p.table));
@@ -278,24 +329,35 @@ int run_solve(const SolveArgs& a) {
           ConditionResult r = solver.solve(speed, chi, w);
           progress.update(++done);
           if (!r.solved) {
-            ++skipped;
+            ++skipped;  // only |omega_e| < kMinEncounterFrequency
             fmt::print(stderr, "note: drift {} deg, heading {} deg, Fn {:.3f}, omega {:.4f} rad/s: {}\n", beta_deg, chi, r.froude,
                        w, r.note);
             list.push_back(r);
             continue;
           }
+          overtaken += r.encounter_reversed;
           const double kw = r.wave_number_1_m;
-          auto row = [&](std::ostringstream& o, const char* frame, int j, std::complex<double> v, double nondim) {
+          auto row = [&](std::ostringstream& o, const char* frame, int j, std::complex<double> v, double nondim, double largest) {
+            // The phase of a response that is round-off (a sway of 1e-14 in head seas at beta = 0) is noise:
+            // below kPhaseFloor of the wave's largest nondimensional response it is written as 0.
+            const double phase = nondim > kPhaseFloor * largest ? std::arg(v) * 180 / M_PI : 0.0;
             o << g17(beta_deg) << "," << g17(chi) << "," << g17(r.froude) << "," << g17(speed) << "," << g17(w) << ","
               << g17(r.omega_e_rad_s) << "," << g17(r.wavelength_over_lpp) << "," << frame << "," << kModes[j] << ","
-              << g17(std::abs(v)) << "," << g17(std::arg(v) * 180 / M_PI) << "," << g17(nondim) << "\n";
+              << g17(std::abs(v)) << "," << g17(phase) << "," << g17(nondim) << "\n";
           };
           for (const char* frame : {"travel", "hull"}) {
             const Vector5cd& m = frame[0] == 't' ? r.motion_travel : r.motion_hull;
             const Vector5cd& f = frame[0] == 't' ? r.force_travel : r.force_hull;
+            double nm[5], nf[5], mmax = 0, fmax = 0;
             for (int j = 0; j < 5; ++j) {
-              row(raos, frame, j, m(j), j < 2 ? std::abs(m(j)) : std::abs(m(j)) / kw);
-              row(exc, frame, j, f(j), std::abs(f(j)) / force_scale[j]);
+              nm[j] = j < 2 ? std::abs(m(j)) : std::abs(m(j)) / kw;
+              nf[j] = std::abs(f(j)) / force_scale[j];
+              mmax = std::max(mmax, nm[j]);
+              fmax = std::max(fmax, nf[j]);
+            }
+            for (int j = 0; j < 5; ++j) {
+              row(raos, frame, j, m(j), nm[j], mmax);
+              row(exc, frame, j, f(j), nf[j], fmax);
             }
           }
           if (coef_done.insert({speed, r.omega_e_rad_s}).second)
@@ -306,21 +368,21 @@ int run_solve(const SolveArgs& a) {
           list.push_back(r);
         }
       }
-    // Hull-frame mass and restoring: the natural periods are the ship's own.
-    const Matrix5d M = rigid_body_mass_matrix(mh);
-    const Matrix5d C = hydrostatic_restoring(hd, mh);
+    if (table) natural = natural_periods(solver, beta);  // a table has only its own cut
     nlohmann::json d;
     d["drift_deg"] = beta_deg;
     d["stations"] = solver.stations().size();
     d["section_solves"] = solver.section_solves();
-    d["natural_period_s"] = {{"heave", natural_period(solver, 1, M, C, beta)},
-                             {"roll", natural_period(solver, 2, M, C, beta)},
-                             {"pitch", natural_period(solver, 3, M, C, beta)}};
     per_drift.push_back(d);
   }
   progress.finish();
   summary["drift"] = per_drift;
   summary["skipped_waves"] = skipped;
+  summary["skipped_below_omega_e_rad_s"] = kMinEncounterFrequency;
+  summary["overtaken_waves"] = overtaken;
+  summary["natural_period_s"] = natural;
+  summary["natural_period_note"] =
+      "zero speed, hull frame, from the hull's own sections (cut across its centreline); the same for every drift angle";
   // Closed form without added mass, T = 2 pi kxx / sqrt(g GM) (e.g. Lewis 1989, PNA III, ch. 8).
   summary["roll_natural_period_closed_form_no_added_mass_s"] = 2 * M_PI * k.x() / std::sqrt(c.g_m_s2 * gm);
   write_file_atomic((tmp / "raos.csv").string(), raos.str());
@@ -363,6 +425,17 @@ int run_solve(const SolveArgs& a) {
             }
   }
   write_file_atomic((tmp / "summary.json").string(), summary.dump(2) + "\n");
+  {
+    // A short guide beside the results, for whoever opens the folder first.
+    std::string readme = fmt::format(
+        "driftstrip {} results of {}\nhull {}\n\nAxes, units, signs and phases: docs/conventions.md of driftstrip; file formats: "
+        "docs/formats.md.\nInputs, hydrostatics, GM, natural periods and what every column means: summary.json.\n\n",
+        kVersion, c.case_path, summary["hull"].get<std::string>());
+    for (const auto& [name, what] : summary["files"].items()) readme += name + "\n  " + what.get<std::string>() + "\n";
+    readme += "plots/\n  SVG plots of the RAOs and exciting forces, one curve per drift angle (index.html shows them all)\n";
+    if (c.offsets) readme += "offsets/\n  the offset table of each drift angle (docs/formats.md) and their body plans\n";
+    write_file_atomic((tmp / "README.txt").string(), readme);
+  }
   // Replace an earlier result only once the new one is complete: move it aside, move the new one in.
   const fs::path old_result = out.parent_path() / (out.filename().string() + ".old");
   fs::remove_all(old_result);
@@ -370,8 +443,10 @@ int run_solve(const SolveArgs& a) {
   fs::rename(tmp, out);
   fs::remove_all(old_result);
   cleanup.keep = true;
-  fmt::print(stderr, "solved {} waves ({} skipped) for {} drift angles; results in {}\n", done - skipped, skipped,
-             drift_deg.size(), a.output);
+  fmt::print(stderr, "GM {:.4g} m; natural periods at zero speed: heave {:.3g} s, roll {:.3g} s, pitch {:.3g} s\n", gm,
+             natural["heave"].get<double>(), natural["roll"].get<double>(), natural["pitch"].get<double>());
+  fmt::print(stderr, "solved {} waves ({} overtaken by the ship, {} skipped with |omega_e| < {} rad/s) for {} drift angles; results in {}\n",
+             done - skipped, overtaken, skipped, kMinEncounterFrequency, drift_deg.size(), a.output);
   return kExitOk;
 }
 

@@ -15,7 +15,7 @@ int main(int argc, char** argv) {
       "driftstrip: ship motions in waves at a drift angle (Alternative Strip Method).\n"
       "Axes, units and sign conventions: docs/conventions.md"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "driftstrip 0.1.0");
+  app.set_version_flag("--version", std::string("driftstrip ") + kVersion);
   int exit_code = kExitOk;
   add_mesh_commands(app, exit_code);
   add_offset_commands(app, exit_code);

@@ -106,8 +106,10 @@ const std::vector<RadiationSolution>& SeakeepingSolver::sections_at(double omega
 
 void SeakeepingSolver::precompute(const std::vector<double>& omegas, int threads, const std::function<bool()>& cancel) {
   std::vector<double> todo;
-  for (double w : omegas)
-    if (w >= kMinEncounterFrequency && !cache_.count(w)) todo.push_back(w);
+  for (double w : omegas) {
+    const double a = std::abs(w);  // omega_e < 0 is solved at |omega_e| (see solve)
+    if (a >= kMinEncounterFrequency && !cache_.count(a)) todo.push_back(a);
+  }
   std::sort(todo.begin(), todo.end());
   todo.erase(std::unique(todo.begin(), todo.end()), todo.end());
   if (todo.empty()) return;
@@ -245,16 +247,28 @@ ConditionResult SeakeepingSolver::solve(double speed, double heading_deg, double
     r.note = o.str();
     return r;
   }
-  if (wave.omega_e_rad_s < 0) {
-    r.note = "negative encounter frequency (the ship overtakes the waves, U cos(chi) > c): skipped";
-    return r;
+  // The ship overtakes the waves (U cos chi > c, following and quartering seas): omega_e < 0. The problem
+  // with time factor e^{i omega_e t} is the complex conjugate of one at |omega_e|: the section potentials
+  // at -|omega_e| are the conjugates of those at |omega_e| (the radiation condition conjugates with the
+  // time factor), STF's U/(i omega_e) is imaginary and conjugates to U/(i |omega_e|), so the 3D A and B
+  // are those at |omega_e|; and conj F(omega_e; omega, chi) = F(|omega_e|; -omega, chi + pi) term by term
+  // (e^{-ik(x cos chi + y sin chi)} -> e^{+ik(...)}, the factor omega of the diffraction -> -omega).
+  // Solving that conjugate problem gives conj(xi), which is what is reported with |omega_e|:
+  // Re(xi e^{i omega_e t}) = Re(conj(xi) e^{i |omega_e| t}) (docs/theory.md, following seas).
+  WaveCondition solved_wave = wave;
+  r.encounter_reversed = wave.omega_e_rad_s < 0;
+  if (r.encounter_reversed) {
+    solved_wave.omega_e_rad_s = -wave.omega_e_rad_s;
+    solved_wave.omega_rad_s = -wave.omega_rad_s;
+    solved_wave.heading_rad = wave.heading_rad + M_PI;
+    r.omega_e_rad_s = solved_wave.omega_e_rad_s;
   }
-  const auto& sections = sections_at(wave.omega_e_rad_s);
+  const auto& sections = sections_at(solved_wave.omega_e_rad_s);
   StripOptions so;
   so.rho_kg_m3 = p_.bem.rho_kg_m3;
   so.g_m_s2 = p_.bem.g_m_s2;
   so.transom_terms = p_.transom_terms;
-  const StripCondition strip = strip_condition(*strip_hull_, sections, wave, so);
+  const StripCondition strip = strip_condition(*strip_hull_, sections, solved_wave, so);
   const StripCoefficients& coef = strip.coefficients;
   const WaveExcitation& exc = strip.excitation;
   // The added (viscous) roll damping acts on the ship's own roll, about its x axis: it is a
@@ -273,7 +287,7 @@ ConditionResult SeakeepingSolver::solve(double speed, double heading_deg, double
   }
   const Matrix5d b_add = travel_to_hull_matrix(b_add_h, -beta);  // hull -> travel: T B T^T
   const MotionResponse resp =
-      solve_motions(mass_, coef.added_mass, coef.damping + b_add, restoring_, exc.total, wave, MotionOptions{});
+      solve_motions(mass_, coef.added_mass, coef.damping + b_add, restoring_, exc.total, solved_wave, MotionOptions{});
   r.added_mass = coef.added_mass;
   r.damping = coef.damping;
   r.added_roll_damping = b_add_h(roll, roll);

@@ -45,6 +45,9 @@ struct ConditionResult {
   double drift_deg = 0, heading_deg = 0, speed_m_s = 0, froude = 0;
   double omega_rad_s = 0, omega_e_rad_s = 0, wave_number_1_m = 0, wavelength_over_lpp = 0;
   bool solved = false;                 ///< false: skipped (see note)
+  /// The ship overtakes the waves (omega - k U cos chi < 0): omega_e_rad_s holds |omega_e| and every complex
+  /// amplitude is conjugated, so that Re(x e^{i |omega_e| t}) is the response (docs/theory.md, following seas).
+  bool encounter_reversed = false;
   std::string note;                    ///< why it was skipped, or a warning
   Vector5cd motion_travel;             ///< at the centre of gravity, travel axes, per unit A (rad/m for rotations)
   Vector5cd motion_hull;               ///< the same in hull axes
@@ -96,7 +99,8 @@ class SeakeepingSolver {
   /// are solved on a uniform grid of that many frequencies spanning them, and later requests are
   /// interpolated from it (docs/theory.md section 2). Each (station, frequency) pair is an independent task written to its own
   /// slot, so the results are bit-identical for any number of threads.
-  /// @param[in] omega_e_rad_s encounter frequencies (> 0)
+  /// @param[in] omega_e_rad_s encounter frequencies (negative ones are solved at their absolute value; those
+  ///            with |omega_e| < kMinEncounterFrequency are left out)
   /// @param[in] threads worker threads (>= 1)
   /// @param[in] cancel polled between section solves; when it returns true the sweep stops and
   ///            throws Cancelled (nothing is cached from it)
@@ -129,8 +133,9 @@ class SeakeepingSolver {
   long section_solves_ = 0;
 };
 
-/// Smallest encounter frequency solved; below it the wave is skipped with a note (following
-/// seas at the speed where the wave keeps pace with the ship).
+/// Smallest |encounter frequency| solved; below it the wave is skipped with a note (following seas at
+/// the speed where the wave keeps pace with the ship: the response is quasi-static and strip theory's
+/// U/(i omega_e) terms diverge). Waves with omega_e < -kMinEncounterFrequency are solved (encounter_reversed).
 inline constexpr double kMinEncounterFrequency = 0.05;  // rad/s
 
 }  // namespace driftstrip

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -131,9 +132,13 @@ TEST(Cli, SolveWritesTheDocumentedOutputs) {
   for (const char* f : {"raos.csv", "excitation.csv", "coefficients.csv", "summary.json", "offsets/beta_0.off",
                         "offsets/body_plan.svg", "plots/rao_heave_heading180_fn0.200_travel.svg"})
     EXPECT_TRUE(std::filesystem::exists(out + "/" + f)) << f;
+  EXPECT_TRUE(std::filesystem::exists(out + "/README.txt"));
+  for (const char* f : {"raos.csv", "excitation.csv", "coefficients.csv"}) {
+    std::ifstream csv(out + "/" + f);
+    EXPECT_NE(csv.get(), '#') << f << " must start with its header row (pandas.read_csv)";
+  }
   std::ifstream in(out + "/raos.csv");
   std::string line;
-  std::getline(in, line);
   std::getline(in, line);
   EXPECT_EQ(line,
             "drift_deg,heading_deg,froude,speed_m_s,omega_rad_s,omega_e_rad_s,wavelength_over_lpp,frame,mode,amplitude,phase_deg,"
@@ -142,6 +147,9 @@ TEST(Cli, SolveWritesTheDocumentedOutputs) {
   while (std::getline(in, line)) {
     ++rows;
     EXPECT_EQ(line.find("nan"), std::string::npos) << line;
+    // beta = 0, head seas: sway, roll and yaw are round-off, their phase is written as 0, not noise
+    if (line.rfind("0,180,", 0) == 0 && (line.find(",sway,") != std::string::npos || line.find(",yaw,") != std::string::npos))
+      EXPECT_NE(line.find(",0,"), std::string::npos) << line;
   }
   EXPECT_EQ(rows, 2 * 4 * 2 * 5);  // headings x waves x frames x modes
   // identical results with one and two threads
@@ -291,6 +299,45 @@ TEST(Cli, Dtmb5415AtItsDesignDraft) {
   EXPECT_NE(c.out.find("8 pairs of intersecting faces"), std::string::npos) << c.out;
 }
 
+/// The JSON of a file.
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TEST(Cli, OvertakenWavesAreSolvedAndNaturalPeriodsAreTheShips) {
+  // Following and quartering seas at Fn 0.3: the short waves are overtaken (omega_e < 0) and solved, not
+  // skipped; at zero speed the natural periods are the ship's own whatever the drift angles of the case.
+  const std::string out = ::testing::TempDir() + "/driftstrip_following";
+  const std::string c = write_case("following.toml", "heading_deg = [180, 135]\nwavelength_over_lpp = { from = 0.8, to = 2.0, count = 4 }",
+                                   "heading_deg = [0, 45]\nwavelength_over_lpp = { from = 0.3, to = 2.0, count = 6 }\nfroude = [0.3]");
+  edit_file(c, "froude = [0.2]\n", "");
+  const RunResult r = run("solve " + c + " -o " + out);
+  ASSERT_EQ(r.status, 0) << r.out;
+  const std::string summary = slurp(out + "/summary.json");
+  EXPECT_NE(summary.find("\"skipped_waves\": 0"), std::string::npos) << summary;
+  EXPECT_EQ(summary.find("\"overtaken_waves\": 0"), std::string::npos) << summary;
+  const std::string raos = slurp(out + "/raos.csv");
+  EXPECT_EQ(raos.find("nan"), std::string::npos);
+  EXPECT_EQ(std::count(raos.begin(), raos.end(), '\n'), 1 + 2 * 6 * 2 * 5) << "every wave of the case has an answer";
+
+  auto periods = [&](const std::string& drift) {
+    const std::string cz = write_case("zero.toml", "froude = [0.2]", "froude = [0.0]\ndrift_deg = " + drift);
+    const std::string o = ::testing::TempDir() + "/driftstrip_zero";
+    std::filesystem::remove_all(o);
+    const RunResult z = run("solve " + cz + " -o " + o);
+    EXPECT_EQ(z.status, 0) << z.out;
+    const std::string s = slurp(o + "/summary.json");
+    const auto a = s.find("\"natural_period_s\""), b = s.find('}', a);
+    return s.substr(a, b - a);
+  };
+  const std::string p0 = periods("[0]");
+  EXPECT_NE(p0.find("roll"), std::string::npos) << p0;
+  EXPECT_EQ(periods("[30, 60]"), p0);
+}
+
 TEST(Cli, BadCaseFilesNameTheKeyAndLeaveNoOutput) {
   struct Bad {
     std::string from, to, expect;
@@ -365,6 +412,14 @@ TEST(Cli, SectionSemicircleAndBadInput) {
   };
   EXPECT_NEAR(amplitude("2,89.999,heave,"), amplitude("2,90,heave,"), 2e-3 * amplitude("2,90,heave,"));
   EXPECT_NEAR(amplitude("2,89.999,sway,"), amplitude("2,90,sway,"), 2e-3 * amplitude("2,90,sway,"));
+  // with -o each table is a file of its own, starting with its header row
+  const std::string f = ::testing::TempDir() + "/driftstrip_section.csv";
+  r = run("section --rectangle 2 1 --omega 2 --excitation-heading 90 -o " + f);
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(slurp(f).rfind("omega_rad_s,mode_i,mode_j,added_mass,damping\n", 0), 0u) << slurp(f);
+  const std::string x = slurp(::testing::TempDir() + "/driftstrip_section_excitation.csv");
+  EXPECT_EQ(x.rfind("omega_rad_s,heading_deg,mode,", 0), 0u) << x;
+  EXPECT_EQ(std::count(x.begin(), x.end(), '\n'), 4);
 }
 
 }  // namespace

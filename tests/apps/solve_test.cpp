@@ -21,7 +21,7 @@ struct Sr108 {
   Sr108() {
     mesh = load_mesh(std::string(DRIFTSTRIP_SOURCE_DIR) + "/meshes/sr108.stl").mesh;
     const Hydrostatics h = compute_hydrostatics(mesh, zw);
-    // Mass data of ../shared/hulls/SOURCES.md (VERES input): KG 9.55 m, kxx 8.331 m, kyy = kzz 42 m.
+    // Mass data of the VERES input of the S-175 (meshes/README.md): KG 9.55 m, kxx 8.331 m, kyy = kzz 42 m.
     mass.mass_kg = 1025 * h.volume_m3;
     mass.cog_m = Eigen::Vector3d(h.center_of_buoyancy_m.x(), 0, 9.55 - zw);
     mass.inertia_about_cog_kg_m2 =
@@ -43,6 +43,32 @@ const Sr108& sr108() {
 }
 
 double omega_of(double lambda_over_l) { return std::sqrt(9.81 * 2 * M_PI / (lambda_over_l * 175.0)); }
+
+TEST(Drift, OvertakenWavesAreTheConjugateProblemAtTheAbsoluteEncounterFrequency) {
+  // Following and quartering seas with U cos chi > c: omega_e < 0 is solved as the conjugate problem at |omega_e|
+  // (docs/theory.md, following seas). The Froude-Krylov force does not depend on the speed, so the one of the
+  // overtaken wave, conjugated back, must equal the zero-speed one of the same wave to round-off; this fails if
+  // the heading flip or the conjugation were wrong (e.g. a wave travelling the other way, or a sign of sin chi).
+  for (double beta : {0.0, 5.0}) {
+    SeakeepingSolver s = sr108().solver(beta, 0);
+    const double U = 8.0;  // g / U = 1.23 rad/s: shorter waves are overtaken in following seas
+    for (double chi : {0.0, 30.0, 330.0})
+      for (double w : {1.5, 1.9}) {
+        const ConditionResult fast = s.solve(U, chi, w), still = s.solve(0.0, chi, w);
+        ASSERT_TRUE(fast.solved && still.solved) << fast.note;
+        const double k = w * w / 9.81, we = w - k * U * std::cos(chi * kDeg);
+        ASSERT_LT(we, 0.0);
+        EXPECT_TRUE(fast.encounter_reversed);
+        EXPECT_FALSE(still.encounter_reversed);
+        EXPECT_NEAR(fast.omega_e_rad_s, -we, 1e-12);
+        const double scale = still.froude_krylov_travel.norm();
+        for (int j = 0; j < 5; ++j)
+          EXPECT_NEAR(std::abs(std::conj(fast.froude_krylov_travel(j)) - still.froude_krylov_travel(j)), 0.0, 1e-12 * scale)
+              << "beta " << beta << " chi " << chi << " omega " << w << " mode " << j;
+        for (int j = 0; j < 5; ++j) EXPECT_TRUE(std::isfinite(std::abs(fast.motion_travel(j))));
+      }
+  }
+}
 
 TEST(Drift, ZeroDriftHeadSeasHasNoLateralMotionAndBothFramesAgree) {
   SeakeepingSolver s = sr108().solver(0.0);
