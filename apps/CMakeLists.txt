@@ -12,6 +12,7 @@ add_library(driftstrip_app STATIC
   cmd_offsets.cpp
   cmd_section.cpp
   cmd_solve.cpp
+  solve_report.cpp
   solve_setup.cpp
 )
 target_include_directories(driftstrip_app PUBLIC ${PROJECT_SOURCE_DIR})

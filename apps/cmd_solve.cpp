@@ -17,6 +17,7 @@
 #include "apps/commands.h"
 #include "apps/interrupt.h"
 #include "apps/progress.h"
+#include "apps/solve_report.h"
 #include "apps/solve_setup.h"
 #include "geometry/atomic_file.h"
 #include "geometry/hydrostatics.h"
@@ -67,11 +68,6 @@ double natural_period(SeakeepingSolver& s, int j, const Matrix5d& M, const Matri
 /// ch. 1 states it); 1/3 is where ordinary strip theory is still used on full, beamy hulls (L/B about 3).
 constexpr double kMaxTravelBreadthRatio = 1.0 / 3.0;
 
-/// Relative floor of the phase: a response below this fraction of the largest nondimensional response of the
-/// same wave gets phase 0 (docs/formats.md#solve-outputs).
-constexpr double kPhaseFloor = 1e-9;
-
-std::string fmt_fr(double f) { return fmt::format("{:.3f}", f); }
 
 int run_solve(const SolveArgs& a) {
   const SolveCase c = read_case(a.case_file);
@@ -194,8 +190,15 @@ int run_solve(const SolveArgs& a) {
   exc << keys << "amplitude,phase_deg,amplitude_nondim\n";
   coef << "drift_deg,froude,speed_m_s,omega_e_rad_s,mode_i,mode_j,added_mass,damping\n";
 
-  const double B = breadth, L = c.lpp_m, rgA = c.rho_kg_m3 * c.g_m_s2;
-  const double force_scale[5] = {rgA * L * B, rgA * L * B, rgA * L * B * B, rgA * L * L * B, rgA * L * L * B};
+  SolveReport report;
+  report.case_name = fs::path(c.case_path).filename().string();
+  report.drift_deg = drift_deg;
+  report.heading_deg = c.heading_deg;
+  report.speed_m_s = speeds;
+  report.lpp_m = c.lpp_m;
+  report.breadth_m = breadth;
+  report.rho_kg_m3 = c.rho_kg_m3;
+  report.g_m_s2 = c.g_m_s2;
   nlohmann::json summary;
   summary["conventions"] = "docs/conventions.md";
   summary["driftstrip_version"] = kVersion;
@@ -348,13 +351,8 @@ int run_solve(const SolveArgs& a) {
           for (const char* frame : {"travel", "hull"}) {
             const Vector5cd& m = frame[0] == 't' ? r.motion_travel : r.motion_hull;
             const Vector5cd& f = frame[0] == 't' ? r.force_travel : r.force_hull;
-            double nm[5], nf[5], mmax = 0, fmax = 0;
-            for (int j = 0; j < 5; ++j) {
-              nm[j] = j < 2 ? std::abs(m(j)) : std::abs(m(j)) / kw;
-              nf[j] = std::abs(f(j)) / force_scale[j];
-              mmax = std::max(mmax, nm[j]);
-              fmax = std::max(fmax, nf[j]);
-            }
+            const std::array<double, 5> nm = nondimensional(report, m, true, kw), nf = nondimensional(report, f, false, kw);
+            const double mmax = *std::max_element(nm.begin(), nm.end()), fmax = *std::max_element(nf.begin(), nf.end());
             for (int j = 0; j < 5; ++j) {
               row(raos, frame, j, m(j), nm[j], mmax);
               row(exc, frame, j, f(j), nf[j], fmax);
@@ -392,37 +390,9 @@ int run_solve(const SolveArgs& a) {
     write_file_atomic((tmp / "offsets/body_plan.svg").string(), offsets_svg(tables, table_labels));
 
   if (c.plots) {
-    fs::create_directories(tmp / "plots");
-    for (double speed : speeds)
-      for (double chi : c.heading_deg)
-        for (int kind = 0; kind < 2; ++kind)
-          for (int j = 0; j < 5; ++j)
-            for (const char* frame : {"travel", "hull"}) {
-              const bool travel = frame[0] == 't';
-              LinePlot plot;
-              const double fr = speed / std::sqrt(c.g_m_s2 * c.lpp_m);
-              const char* what = kind == 0 ? "motion" : "exciting force";
-              plot.title = fmt::format("{} {} ({} frame), heading {:g} deg, Fn {:.3f}", kModes[j], what, frame, chi, fr);
-              plot.x_label = "wave length / Lpp";
-              plot.y_label = kind == 0 ? (j < 2 ? fmt::format("{} / A", kModes[j]) : fmt::format("{} / kA", kModes[j]))
-                                       : fmt::format("|F_{}| nondimensional (excitation.csv)", kModes[j]);
-              for (double beta_deg : drift_deg) {
-                PlotSeries s;
-                s.label = fmt::format("beta = {:g} deg", beta_deg);
-                for (const auto& r : results[{beta_deg, chi, speed}]) {
-                  if (!r.solved) continue;
-                  s.x.push_back(r.wavelength_over_lpp);
-                  const std::complex<double> v = kind == 0 ? (travel ? r.motion_travel(j) : r.motion_hull(j))
-                                                           : (travel ? r.force_travel(j) : r.force_hull(j));
-                  s.y.push_back(kind == 0 ? (j < 2 ? std::abs(v) : std::abs(v) / r.wave_number_1_m)
-                                          : std::abs(v) / force_scale[j]);
-                }
-                plot.series.push_back(std::move(s));
-              }
-              const std::string name = fmt::format("plots/{}_{}_heading{:g}_fn{}_{}.svg", kind == 0 ? "rao" : "force", kModes[j],
-                                                   chi, fmt_fr(fr), frame);
-              write_file_atomic((tmp / name).string(), line_plot_svg(plot));
-            }
+    report.body_plan = c.offsets && !tables.empty();
+    report.results = std::move(results);
+    summary["plots"] = write_solve_report(report, tmp);
   }
   write_file_atomic((tmp / "summary.json").string(), summary.dump(2) + "\n");
   {

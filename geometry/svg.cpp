@@ -9,7 +9,32 @@
 namespace driftstrip {
 namespace {
 
-const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2", "#17becf"};
+// Okabe & Ito (2008), "Color Universal Design": distinguishable with every common colour-vision deficiency.
+const char* kColours[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#000000", "#F0E442"};
+// Dash patterns and markers: the second and third cue beside the colour.
+const char* kDashes[] = {"", "7,4", "2,3", "9,3,2,3", "12,4", "4,4,1,4", "1,2", "6,2,6,6"};
+
+/// SVG of marker shape `k` (circle, square, triangle, diamond, ...) of the series colour at (x, y).
+std::string marker(int k, double x, double y, const char* colour) {
+  char b[256];
+  const double r = 3.0;
+  switch (k % 4) {
+    case 0:
+      std::snprintf(b, sizeof b, "<circle cx='%.2f' cy='%.2f' r='%.2f' fill='%s'/>", x, y, r, colour);
+      break;
+    case 1:
+      std::snprintf(b, sizeof b, "<rect x='%.2f' y='%.2f' width='%.2f' height='%.2f' fill='%s'/>", x - r, y - r, 2 * r, 2 * r, colour);
+      break;
+    case 2:
+      std::snprintf(b, sizeof b, "<polygon points='%.2f,%.2f %.2f,%.2f %.2f,%.2f' fill='%s'/>", x, y - 1.3 * r, x - 1.2 * r,
+                    y + r, x + 1.2 * r, y + r, colour);
+      break;
+    default:
+      std::snprintf(b, sizeof b, "<polygon points='%.2f,%.2f %.2f,%.2f %.2f,%.2f %.2f,%.2f' fill='none' stroke='%s' stroke-width='1.4'/>",
+                    x, y - 1.4 * r, x + 1.4 * r, y, x, y + 1.4 * r, x - 1.4 * r, y, colour);
+  }
+  return b;
+}
 
 std::string f2(double v) {
   char b[32];
@@ -50,10 +75,10 @@ struct Panel {
   }
   double X(double x) const { return px + (x - x0) / (x1 - x0) * pw; }
   double Y(double y) const { return py + ph - (y - y0) / (y1 - y0) * ph; }
-  void axes(std::ostringstream& o, const std::string& xl, const std::string& yl) const {
+  void axes(std::ostringstream& o, const std::string& xl, const std::string& yl, double y_step = 0) const {
     o << "<rect x='" << f2(px) << "' y='" << f2(py) << "' width='" << f2(pw) << "' height='" << f2(ph)
       << "' fill='none' stroke='#444' stroke-width='1'/>\n";
-    const double sx = nice_step(x1 - x0, 8), sy = nice_step(y1 - y0, 6);
+    const double sx = nice_step(x1 - x0, 8), sy = y_step > 0 ? y_step : nice_step(y1 - y0, 6);
     for (double t = std::ceil(x0 / sx) * sx; t <= x1 + 1e-9 * sx; t += sx) {
       o << "<line x1='" << f2(X(t)) << "' y1='" << f2(py) << "' x2='" << f2(X(t)) << "' y2='" << f2(py + ph)
         << "' stroke='#ddd' stroke-width='0.5'/>\n";
@@ -73,11 +98,13 @@ struct Panel {
   }
 };
 
-void legend(std::ostringstream& o, double x, double y, const std::vector<std::string>& labels) {
+void legend(std::ostringstream& o, double x, double y, const std::vector<std::string>& labels, bool markers = false) {
   for (std::size_t i = 0; i < labels.size(); ++i) {
     const double yy = y + 16 * i;
     o << "<line x1='" << f2(x) << "' y1='" << f2(yy) << "' x2='" << f2(x + 24) << "' y2='" << f2(yy) << "' stroke='"
-      << kColours[i % 8] << "' stroke-width='2'/>\n";
+      << kColours[i % 8] << "' stroke-width='2'" << (*kDashes[i % 8] ? std::string(" stroke-dasharray='") + kDashes[i % 8] + "'" : "")
+      << "/>\n";
+    if (markers) o << marker(static_cast<int>(i), x + 12, yy, kColours[i % 8]) << "\n";
     o << "<text x='" << f2(x + 30) << "' y='" << f2(yy + 4) << "' font-size='11'>" << svg_escape(labels[i]) << "</text>\n";
   }
 }
@@ -112,7 +139,7 @@ std::string svg_escape(const std::string& s) {
 
 std::string line_plot_svg(const LinePlot& plot) {
   const double W = 720, H = 440;
-  Panel p{70, 40, 460, 330, INFINITY, -INFINITY, INFINITY, -INFINITY};
+  Panel p{70, plot.top_axis ? 62.0 : 40.0, 460, plot.top_axis ? 308.0 : 330.0, INFINITY, -INFINITY, INFINITY, -INFINITY};
   for (const auto& s : plot.series)
     for (std::size_t i = 0; i < s.x.size(); ++i) {
       if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
@@ -122,25 +149,65 @@ std::string line_plot_svg(const LinePlot& plot) {
       p.y1 = std::max(p.y1, s.y[i]);
     }
   if (!std::isfinite(p.x0)) p.x0 = 0, p.x1 = 1, p.y0 = 0, p.y1 = 1;
-  if (p.y0 > 0) p.y0 = 0;  // amplitudes from zero
+  if (plot.y_from_zero && p.y0 > 0) p.y0 = 0;  // amplitudes from zero
   if (p.y1 - p.y0 < 1e-12) p.y1 = p.y0 + 1;
   if (p.x1 - p.x0 < 1e-12) p.x1 = p.x0 + 1;
-  p.y1 += 0.05 * (p.y1 - p.y0);
+  if (plot.y_range) {
+    p.y0 = (*plot.y_range)[0];
+    p.y1 = (*plot.y_range)[1];
+  } else {
+    // round the top up to a tick, so that the top of the axis carries a label
+    const double sy = nice_step(p.y1 - p.y0, 6);
+    p.y1 = std::ceil((p.y1 + 0.02 * (p.y1 - p.y0)) / sy) * sy;
+    if (!plot.y_from_zero) p.y0 = std::floor(p.y0 / sy) * sy;
+  }
   std::ostringstream o;
   o << "<?xml version='1.0' encoding='UTF-8'?>\n<svg xmlns='http://www.w3.org/2000/svg' width='" << W << "' height='" << H
     << "' viewBox='0 0 " << W << " " << H << "' font-family='sans-serif'>\n<rect width='100%' height='100%' fill='white'/>\n";
   o << "<text x='" << W / 2 << "' y='22' font-size='14' text-anchor='middle'>" << svg_escape(plot.title) << "</text>\n";
-  p.axes(o, plot.x_label, plot.y_label);
+  p.axes(o, plot.x_label, plot.y_label, plot.y_step);
+  if (plot.top_axis) {
+    // ticks of the second variable along the top edge, placed through the inverse map
+    const TopAxis& t = *plot.top_axis;
+    const double a = t.from_x(p.x0), b = t.from_x(p.x1);
+    const double lo = std::min(a, b), hi = std::max(a, b), st = nice_step(hi - lo, 8);
+    for (double v = std::ceil(lo / st) * st; v <= hi + 1e-9 * st; v += st) {
+      const double xp = p.X(t.to_x(v));
+      o << "<line x1='" << f2(xp) << "' y1='" << f2(p.py) << "' x2='" << f2(xp) << "' y2='" << f2(p.py + 5)
+        << "' stroke='#444' stroke-width='1'/>\n<text x='" << f2(xp) << "' y='" << f2(p.py - 4)
+        << "' font-size='10' text-anchor='middle' fill='#444'>" << tick_label(v, st) << "</text>\n";
+    }
+    o << "<text x='" << f2(p.px + p.pw / 2) << "' y='" << f2(p.py - 17) << "' font-size='11' text-anchor='middle' fill='#444'>"
+      << svg_escape(t.label) << "</text>\n";
+  }
   for (std::size_t k = 0; k < plot.series.size(); ++k) {
     const auto& s = plot.series[k];
-    o << "<polyline fill='none' stroke='" << kColours[k % 8] << "' stroke-width='1.8' points='";
+    const std::string open = std::string("<polyline fill='none' stroke='") + kColours[k % 8] + "' stroke-width='1.8'" +
+                             (*kDashes[k % 8] ? std::string(" stroke-dasharray='") + kDashes[k % 8] + "'" : "") + " points='";
+    // one polyline per unbroken run: a non-finite point or a jump over break_jumps_over ends it
+    bool in_run = false;
+    for (std::size_t i = 0; i < s.x.size(); ++i) {
+      const bool ok = std::isfinite(s.x[i]) && std::isfinite(s.y[i]);
+      const bool jump = ok && in_run && plot.break_jumps_over > 0 && std::abs(s.y[i] - s.y[i - 1]) > plot.break_jumps_over;
+      if (in_run && (!ok || jump)) {
+        o << "'/>\n";
+        in_run = false;
+      }
+      if (!ok) continue;
+      if (!in_run) {
+        o << open;
+        in_run = true;
+      }
+      o << f2(p.X(s.x[i])) << "," << f2(p.Y(s.y[i])) << " ";
+    }
+    if (in_run) o << "'/>\n";
     for (std::size_t i = 0; i < s.x.size(); ++i)
-      if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) o << f2(p.X(s.x[i])) << "," << f2(p.Y(s.y[i])) << " ";
-    o << "'/>\n";
+      if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) o << marker(static_cast<int>(k), p.X(s.x[i]), p.Y(s.y[i]), kColours[k % 8]);
+    o << "\n";
   }
   std::vector<std::string> labels;
   for (const auto& s : plot.series) labels.push_back(s.label);
-  legend(o, 545, 60, labels);
+  legend(o, 545, 60, labels, true);
   o << "<text x='" << W - 8 << "' y='" << H - 8 << "' font-size='10' text-anchor='end' fill='#666'>" << svg_escape(plot.footnote)
     << "</text>\n";
   o << "</svg>\n";
@@ -148,80 +215,93 @@ std::string line_plot_svg(const LinePlot& plot) {
 }
 
 std::string offsets_svg(const std::vector<OffsetTable>& tables, const std::vector<std::string>& labels) {
-  const double W = 900, H = 860;
-  Panel body{80, 50, 740, 380, INFINITY, -INFINITY, INFINITY, 0.0};
-  Panel plan{80, 520, 740, 260, INFINITY, -INFINITY, INFINITY, -INFINITY};
+  // The conventional body plan with whole (asymmetric) sections: the afterbody on the left, seen from
+  // astern (looking forward: starboard to the right), the forebody on the right, seen from ahead
+  // (looking aft: port to the right); both at one scale. Below, the plan view at equal scales.
+  const double W = 900, H = 780;
+  Panel aft{70, 60, 370, 260, INFINITY, -INFINITY, INFINITY, 0.0};
+  Panel plan{80, 440, 740, 270, INFINITY, -INFINITY, INFINITY, -INFINITY};
+  double ymax = 0;
   for (const auto& t : tables)
     for (const auto& s : t.stations) {
       plan.x0 = std::min(plan.x0, s.x_m - 0.5 * s.dx_m);
       plan.x1 = std::max(plan.x1, s.x_m + 0.5 * s.dx_m);
       for (const auto& p : s.pieces)
         for (const auto& q : p.points) {
-          body.x0 = std::min(body.x0, q.x());
-          body.x1 = std::max(body.x1, q.x());
-          body.y0 = std::min(body.y0, q.y());
+          ymax = std::max(ymax, std::abs(q.x()));
+          aft.y0 = std::min(aft.y0, q.y());
           plan.y0 = std::min(plan.y0, q.x());
           plan.y1 = std::max(plan.y1, q.x());
         }
     }
-  if (!std::isfinite(body.x0)) body.x0 = -1, body.x1 = 1, body.y0 = -1, plan.x0 = -1, plan.x1 = 1, plan.y0 = -1, plan.y1 = 1;
-  const double m = 0.08 * (body.x1 - body.x0);
-  body.x0 -= m, body.x1 += m, body.y0 -= m, body.y1 += m;
-  body.fit_equal();
+  if (!std::isfinite(aft.y0)) ymax = 1, aft.y0 = -1, plan.x0 = -1, plan.x1 = 1, plan.y0 = -1, plan.y1 = 1;
+  const double m = 0.08 * ymax;
+  aft.x0 = -ymax - m, aft.x1 = ymax + m, aft.y0 -= m, aft.y1 = m;
+  aft.fit_equal();
+  Panel fwd = aft;
+  fwd.px = 470;
   const double mp = 0.1 * (plan.y1 - plan.y0);
   plan.y0 -= mp, plan.y1 += mp;
+  plan.fit_equal();
   std::ostringstream o;
   o << "<?xml version='1.0' encoding='UTF-8'?>\n<svg xmlns='http://www.w3.org/2000/svg' width='" << W << "' height='" << H
     << "' viewBox='0 0 " << W << " " << H << "' font-family='sans-serif'>\n<rect width='100%' height='100%' fill='white'/>\n";
-  o << "<text x='" << W / 2
-    << "' y='24' font-size='15' text-anchor='middle'>Body plan across the direction of travel (looking forward)"
-    << "</text>\n";
-  body.axes(o, "y (m), to port  \u2192", "z (m), from the waterline");
-  // waterline and track centreline
-  o << "<line x1='" << f2(body.X(body.x0)) << "' y1='" << f2(body.Y(0)) << "' x2='" << f2(body.X(body.x1)) << "' y2='"
-    << f2(body.Y(0)) << "' stroke='#0077cc' stroke-width='1.2'/>\n";
-  o << "<text x='" << f2(body.X(body.x1) - 4) << "' y='" << f2(body.Y(0) - 4)
-    << "' font-size='11' text-anchor='end' fill='#0077cc'>WL</text>\n";
-  o << "<line x1='" << f2(body.X(0)) << "' y1='" << f2(body.Y(body.y0)) << "' x2='" << f2(body.X(0)) << "' y2='"
-    << f2(body.Y(body.y1)) << "' stroke='#888' stroke-width='1' stroke-dasharray='6,4'/>\n";
-  o << "<text x='" << f2(body.X(0) + 4) << "' y='" << f2(body.Y(body.y1) + 12)
-    << "' font-size='11' fill='#888'>CL of track</text>\n";
+  o << "<text x='" << W / 2 << "' y='24' font-size='15' text-anchor='middle'>Body plan: sections cut across the direction of travel</text>\n";
+  o << "<text x='" << f2(aft.px + aft.pw / 2) << "' y='48' font-size='12' text-anchor='middle'>afterbody (x &lt; 0), seen from astern</text>\n";
+  o << "<text x='" << f2(fwd.px + fwd.pw / 2) << "' y='48' font-size='12' text-anchor='middle'>forebody (x \u2265 0), seen from ahead</text>\n";
+  aft.axes(o, "\u2190 port   y (m)   starboard \u2192", "z (m), from the waterline");
+  fwd.axes(o, "\u2190 starboard   y (m)   port \u2192", "");
+  for (const Panel* pp : {&aft, &fwd}) {
+    const Panel& p = *pp;
+    o << "<line x1='" << f2(p.px) << "' y1='" << f2(p.Y(0)) << "' x2='" << f2(p.px + p.pw) << "' y2='" << f2(p.Y(0))
+      << "' stroke='#0077cc' stroke-width='1.2'/>\n<text x='" << f2(p.px + p.pw - 4) << "' y='" << f2(p.Y(0) - 4)
+      << "' font-size='11' text-anchor='end' fill='#0077cc'>WL</text>\n";
+    o << "<line x1='" << f2(p.X(0)) << "' y1='" << f2(p.py) << "' x2='" << f2(p.X(0)) << "' y2='" << f2(p.py + p.ph)
+      << "' stroke='#888' stroke-width='1' stroke-dasharray='6,4'/>\n";
+  }
   for (std::size_t k = 0; k < tables.size(); ++k) {
-    for (const auto& s : tables[k].stations) {
-      // forward stations solid, aft stations dashed, as a body plan separates fore and aft body
-      const bool fwd = s.x_m >= 0;
-      for (const auto& p : s.pieces) {
-        o << "<polyline fill='none' stroke='" << kColours[k % 8] << "' stroke-width='1' "
-          << (fwd ? "" : "stroke-dasharray='4,2' ") << "points='";
-        for (const auto& q : p.points) o << f2(body.X(q.x())) << "," << f2(body.Y(q.y())) << " ";
-        if (p.submerged && !p.points.empty()) o << f2(body.X(p.points[0].x())) << "," << f2(body.Y(p.points[0].y()));
+    for (std::size_t i = 0; i < tables[k].stations.size(); ++i) {
+      const auto& s = tables[k].stations[i];
+      const bool forward = s.x_m >= 0;
+      const Panel& p = forward ? fwd : aft;
+      const double side = forward ? 1.0 : -1.0;  // seen from astern, port (y > 0) is on the left
+      for (const auto& piece : s.pieces) {
+        o << "<polyline fill='none' stroke='" << kColours[k % 8] << "' stroke-width='1'"
+          << (*kDashes[k % 8] ? std::string(" stroke-dasharray='") + kDashes[k % 8] + "'" : "") << " points='";
+        for (const auto& q : piece.points) o << f2(p.X(side * q.x())) << "," << f2(p.Y(q.y())) << " ";
+        if (piece.submerged && !piece.points.empty())
+          o << f2(p.X(side * piece.points[0].x())) << "," << f2(p.Y(piece.points[0].y()));
         o << "'/>\n";
       }
     }
   }
-  std::vector<std::string> leg = labels;
-  legend(o, 95, 70, leg);
-  o << "<text x='95' y='" << f2(70 + 16 * leg.size() + 6)
-    << "' font-size='10' fill='#555'>solid: forward of midship, dashed: aft</text>\n";
+  legend(o, 85, 75, labels);
+  o << "<text x='85' y='" << f2(75 + 16 * labels.size() + 4) << "' font-size='10' fill='#555'>station numbers from aft: plan view</text>\n";
 
-  o << "<text x='" << W / 2
-    << "' y='500' font-size='15' text-anchor='middle'>Plan view in the travel frame: waterline and stations</text>\n";
+  o << "<text x='" << W / 2 << "' y='" << f2(plan.py - 30)
+    << "' font-size='15' text-anchor='middle'>Plan view in the travel frame: waterline and stations (equal scales)</text>\n";
   plan.axes(o, "x (m) along the track, forward \u2192", "y (m), to port");
   for (std::size_t k = 0; k < tables.size(); ++k) {
     std::ostringstream stbd, port;
-    for (const auto& s : tables[k].stations) {
+    const auto& st = tables[k].stations;
+    for (std::size_t i = 0; i < st.size(); ++i) {
+      const auto& s = st[i];
       const auto hb = half_breadths(s, 0.0);
       if (std::isnan(hb[0])) continue;
       stbd << f2(plan.X(s.x_m)) << "," << f2(plan.Y(-hb[0])) << " ";
       port << f2(plan.X(s.x_m)) << "," << f2(plan.Y(hb[1])) << " ";
       o << "<line x1='" << f2(plan.X(s.x_m)) << "' y1='" << f2(plan.Y(-hb[0])) << "' x2='" << f2(plan.X(s.x_m)) << "' y2='"
         << f2(plan.Y(hb[1])) << "' stroke='" << kColours[k % 8] << "' stroke-width='0.6' opacity='0.6'/>\n";
+      if (k == 0 && (st.size() <= 30 || i % 2 == 0))
+        o << "<text x='" << f2(plan.X(s.x_m)) << "' y='" << f2(plan.py + 10) << "' font-size='8' text-anchor='middle' fill='#444'>"
+          << i + 1 << "</text>\n";
     }
-    o << "<polyline fill='none' stroke='" << kColours[k % 8] << "' stroke-width='1.5' points='" << stbd.str() << "'/>\n";
-    o << "<polyline fill='none' stroke='" << kColours[k % 8] << "' stroke-width='1.5' points='" << port.str() << "'/>\n";
+    for (const std::ostringstream* line : {&stbd, &port})
+      o << "<polyline fill='none' stroke='" << kColours[k % 8] << "' stroke-width='1.5'"
+        << (*kDashes[k % 8] ? std::string(" stroke-dasharray='") + kDashes[k % 8] + "'" : "") << " points='" << line->str() << "'/>\n";
   }
-  o << "<line x1='" << f2(plan.X(plan.x0)) << "' y1='" << f2(plan.Y(0)) << "' x2='" << f2(plan.X(plan.x1)) << "' y2='"
-    << f2(plan.Y(0)) << "' stroke='#888' stroke-dasharray='6,4'/>\n";
+  o << "<line x1='" << f2(plan.px) << "' y1='" << f2(plan.Y(0)) << "' x2='" << f2(plan.px + plan.pw) << "' y2='" << f2(plan.Y(0))
+    << "' stroke='#888' stroke-dasharray='6,4'/>\n";
   o << "<text x='" << W - 8 << "' y='" << H - 8
     << "' font-size='10' text-anchor='end' fill='#666'>travel frame, metres: docs/conventions.md</text>\n";
   o << "</svg>\n";

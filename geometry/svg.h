@@ -3,6 +3,9 @@
 /// @file svg.h
 /// SVG drawings: body plans and plan views of offset tables, and line plots (RAOs, forces).
 /// Plain text output, no dependencies; every drawing names docs/conventions.md.
+#include <array>
+#include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,11 +19,27 @@ struct PlotSeries {
   std::vector<double> x, y;
 };
 
-/// A line plot with axes, ticks, grid and legend.
+/// A second x axis along the top of a plot: another variable that is a monotone function of the bottom one
+/// (wave period against lambda/L, say).
+struct TopAxis {
+  std::string label;
+  std::function<double(double)> from_x;  ///< top value of a bottom x
+  std::function<double(double)> to_x;    ///< its inverse
+};
+
+/// A line plot with axes, ticks, grid and legend. Each series has its own colour (Okabe & Ito's
+/// colour-blind-safe palette), dash pattern and marker, so that curves are told apart in grey print too.
 struct LinePlot {
   std::string title, x_label, y_label;
   std::vector<PlotSeries> series;
   std::string footnote = "conventions: docs/conventions.md";
+  bool y_from_zero = true;                     ///< amplitudes: the y axis starts at 0
+  std::optional<std::array<double, 2>> y_range;  ///< a fixed y range (phases: -180 .. 180)
+  double y_step = 0;                           ///< tick step on a fixed range (0: chosen)
+  /// Curves are broken where they jump by more than this (a phase wrapping from 180 to -180), and at
+  /// non-finite points; 0: only at non-finite points.
+  double break_jumps_over = 0;
+  std::optional<TopAxis> top_axis;             ///< a second x axis along the top
 };
 
 /// @param[in] plot curves and labels @return the SVG document

@@ -4,7 +4,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-"$root/scripts/setup.sh"
+"$root/scripts/setup.sh" driftstrip
 exe="${DRIFTSTRIP_BUILD_DIR:-$root/build}/apps/driftstrip"
 out="$root/out/sr108"
 mkdir -p "$root/out"
@@ -14,4 +14,4 @@ rm -rf "$out"   # our own output folder from an earlier run
 "$exe" solve "$root/examples/sr108_drift.toml" -o "$out"
 "$exe" check "$root/meshes/sr108.stl" > "$out/check.txt"
 "$exe" hydrostatics "$root/meshes/sr108.stl" --draft 9.5 --lpp 175 --json > "$out/hydrostatics.json"
-echo "driftstrip: results in $out (see README.md for the list of files)"
+echo "driftstrip: results in $out (open $out/README.txt; the files are listed in README.md)"

@@ -23,9 +23,9 @@ driftstrip_test(geometry_tests
   geometry/slicing_test.cpp)
 target_link_libraries(geometry_tests PRIVATE geometry_core geometry_io geometry_cgal)
 
-driftstrip_test(app_tests apps/cli_test.cpp apps/solve_test.cpp apps/wigley_validation_test.cpp)
+driftstrip_test(app_tests apps/cli_test.cpp apps/html_report_test.cpp apps/solve_test.cpp apps/wigley_validation_test.cpp)
 add_dependencies(app_tests driftstrip)
-target_link_libraries(app_tests PRIVATE driftstrip_app)
+target_link_libraries(app_tests PRIVATE driftstrip_app ZLIB::ZLIB)
 
 driftstrip_test(fuzz_corpus_tests fuzz/corpus_test.cpp)
 target_link_libraries(fuzz_corpus_tests PRIVATE driftstrip_case geometry_core)
