@@ -2,11 +2,15 @@
 // Subcommands on offset tables: offsets (cut a mesh at a drift angle), svg (draw tables).
 #include <fmt/core.h>
 
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
 #include "apps/cli_common.h"
 #include "apps/commands.h"
+#include "apps/case_file.h"
+#include "apps/pdstrip_input.h"
+#include "apps/solve_setup.h"
 #include "geometry/atomic_file.h"
 #include "geometry/hydrostatics.h"
 #include "geometry/mesh_check.h"
@@ -29,6 +33,8 @@ struct OffsetsArgs {
   std::string format = "native";
   bool table = false;
   int waterlines = 6;
+  int points = 60;           ///< PDStrip: points per section
+  std::string pdstrip_case;  ///< PDStrip: write pdstrip.inp from this case beside the geometry
 };
 
 int run_offsets(const OffsetsArgs& a) {
@@ -38,7 +44,10 @@ int run_offsets(const OffsetsArgs& a) {
   if (a.waterlines < 2 || a.waterlines > 50) throw InputError("--waterlines must be from 2 to 50");
   const double zw = waterline_from_args(a.draft, a.waterline_z);
   const TriangleMesh mesh = load_hull(a.mesh, a.frame, zw);
-  warn_design_frame(a.mesh, mesh, compute_hydrostatics(mesh, zw), false);
+  const Hydrostatics hydro = compute_hydrostatics(mesh, zw);
+  warn_design_frame(a.mesh, mesh, hydro, false);
+  if (!a.pdstrip_case.empty() && (a.format != "pdstrip" || a.output.empty()))
+    throw InputError("--pdstrip-case writes pdstrip.inp beside the geometry: give it with --format pdstrip -o FILE");
   SlicingOptions opt;
   opt.drift_deg = a.drift;
   opt.waterline_z_m = zw;
@@ -48,20 +57,42 @@ int run_offsets(const OffsetsArgs& a) {
   const OffsetTable t = slice_hull(mesh, opt);
   for (const auto& n : t.notes) fmt::print(stderr, "note: {}\n", n);
   std::string text;
-  std::vector<std::string> warnings;
-  if (a.format == "native")
+  int written = static_cast<int>(t.stations.size());
+  if (a.format == "native") {
     text = offset_table_to_text(t);
-  else if (a.format == "csv")
+  } else if (a.format == "csv") {
     text = offset_table_to_csv(t);
-  else
-    text = offset_table_to_pdstrip(t, &warnings);
-  for (const auto& w : warnings) fmt::print(stderr, "warning: {}\n", w);
-  if (a.format == "pdstrip") fmt::print(stderr, "note: z is measured from the waterline: set zwl = 0 in pdstrip.inp\n");
+  } else {
+    PdstripGeometryOptions po;
+    po.points = a.points;
+    const PdstripGeometry pd = offset_table_to_pdstrip(t, po);
+    for (const auto& w : pd.warnings) fmt::print(stderr, "warning: {}\n", w);
+    text = pd.text;
+    written = pd.sections;
+    fmt::print(stderr,
+               "note: PDStrip geometry: {} sections (the {} stations and a tiny section at each end of the wetted length), {} points "
+               "each; volume by PDStrip's trapezoidal rule {:.6g} m^3 against {:.6g} m^3 of the mesh; z from the waterline (zwl = 0)\n",
+               pd.sections, t.stations.size(), a.points, pd.trapezoid_volume_m3, hydro.volume_m3);
+    if (!a.pdstrip_case.empty()) {
+      const SolveCase c = read_case(a.pdstrip_case);
+      if (std::abs(c.draft_m - zw) > 1e-6 * zw)
+        throw InputError(c.where("hull", "draft_m") + " = " + std::to_string(c.draft_m) + " m, but the cut is at " + std::to_string(zw) + " m");
+      const MassProperties mh =
+          case_mass_properties(c, hydro.volume_m3, hydro.center_of_buoyancy_m - Eigen::Vector3d(0, 0, zw));
+      std::vector<std::string> notes;
+      const std::filesystem::path geo(a.output);
+      const std::string inp = pdstrip_input(c, t, mh, geo.filename().string(), pd.sections, &notes);
+      const std::string inp_path = (geo.parent_path() / "pdstrip.inp").string();
+      write_file_atomic(inp_path, inp);
+      for (const auto& n : notes) fmt::print(stderr, "note: {}\n", n);
+      fmt::print(stderr, "wrote {} (run pdstrip in that folder)\n", inp_path);
+    }
+  }
   if (a.table) std::cout << offset_table_to_half_breadth_table(t, a.waterlines);
   if (!a.output.empty()) {
     write_file_atomic(a.output, text);
-    fmt::print(stderr, "wrote {} stations at drift {} deg to {} (volume by stations {:.6g} m^3)\n", t.stations.size(), a.drift,
-               a.output, t.volume_m3());
+    fmt::print(stderr, "wrote {} stations at drift {} deg to {} (volume by stations {:.6g} m^3)\n", written, a.drift, a.output,
+               t.volume_m3());
   } else if (!a.table) {
     std::cout << text;
   }
@@ -101,6 +132,9 @@ void add_offset_commands(CLI::App& app, int& exit_code) {
   o->add_option("--format", oa->format, "native, csv or pdstrip")->capture_default_str();
   o->add_flag("--table", oa->table, "print the classic table of starboard/port half-breadths per waterline");
   o->add_option("--waterlines", oa->waterlines, "waterlines in --table, keel to draft")->capture_default_str();
+  o->add_option("--points", oa->points, "pdstrip: points per section, evenly spaced (PDStrip takes at most 100)")->capture_default_str();
+  o->add_option("--pdstrip-case", oa->pdstrip_case,
+                "pdstrip: also write pdstrip.inp beside -o FILE from this case (mass, speeds, wave lengths)");
   o->callback([oa, &exit_code] { exit_code = run_offsets(*oa); });
 
   auto sa = std::make_shared<SvgArgs>();

@@ -162,14 +162,8 @@ int run_solve(const SolveArgs& a) {
                  c.rho_kg_m3 * volume);
   }
 
-  MassProperties mh;
-  mh.mass_kg = c.mass_kg.value_or(c.rho_kg_m3 * volume);
-  mh.cog_m = Eigen::Vector3d(c.lcg_m.value_or(cob.x()), 0.0, z_g);
+  const MassProperties mh = case_mass_properties(c, volume, cob);
   const Eigen::Vector3d& k = c.radius_of_gyration_m;
-  mh.inertia_about_cog_kg_m2 = mh.mass_kg * k.cwiseProduct(k).asDiagonal().toDenseMatrix();
-  mh.inertia_about_cog_kg_m2(0, 1) = mh.inertia_about_cog_kg_m2(1, 0) = -c.products_of_inertia_kg_m2.x();
-  mh.inertia_about_cog_kg_m2(0, 2) = mh.inertia_about_cog_kg_m2(2, 0) = -c.products_of_inertia_kg_m2.y();
-  mh.inertia_about_cog_kg_m2(1, 2) = mh.inertia_about_cog_kg_m2(2, 1) = -c.products_of_inertia_kg_m2.z();
   if (std::abs(mh.cog_m.x() - cob.x()) > 0.005 * c.lpp_m)
     fmt::print(
         stderr,

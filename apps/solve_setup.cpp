@@ -5,6 +5,19 @@
 
 namespace driftstrip::app {
 
+MassProperties case_mass_properties(const SolveCase& c, double volume, const Eigen::Vector3d& cob) {
+  MassProperties mh;
+  mh.mass_kg = c.mass_kg.value_or(c.rho_kg_m3 * volume);
+  mh.cog_m = Eigen::Vector3d(c.lcg_m.value_or(cob.x()), 0.0, c.kg_m - c.draft_m);  // z_G from the waterline
+  const Eigen::Vector3d& k = c.radius_of_gyration_m;
+  mh.inertia_about_cog_kg_m2 = mh.mass_kg * k.cwiseProduct(k).asDiagonal().toDenseMatrix();
+  // I_ij = Int (|r|^2 delta_ij - r_i r_j) dm: the off-diagonal entries are minus the products
+  mh.inertia_about_cog_kg_m2(0, 1) = mh.inertia_about_cog_kg_m2(1, 0) = -c.products_of_inertia_kg_m2.x();
+  mh.inertia_about_cog_kg_m2(0, 2) = mh.inertia_about_cog_kg_m2(2, 0) = -c.products_of_inertia_kg_m2.y();
+  mh.inertia_about_cog_kg_m2(1, 2) = mh.inertia_about_cog_kg_m2(2, 1) = -c.products_of_inertia_kg_m2.z();
+  return mh;
+}
+
 SeakeepingProblem make_problem(const TriangleMesh& mesh, double zw, double drift_deg, const MassProperties& mass_hull,
                                const ProblemOptions& opt) {
   const double beta = drift_deg * M_PI / 180.0;

@@ -3,11 +3,18 @@
 /// @file solve_setup.h
 /// Assembling the solver's input for one drift angle from a hull mesh: the cut (slicing), the
 /// mass and the restoring data in the travel frame. Shared by `driftstrip solve` and the tests.
+#include "apps/case_file.h"
 #include "geometry/slicing.h"
 #include "solver/seakeeping.h"
 #include "solver/station_hydrostatics.h"
 
 namespace driftstrip::app {
+
+/// The mass properties of a case in hull axes about (0, 0, waterline): the mass (rho V unless given), the
+/// centre of gravity (LCG, default the LCB; KG above the baseline) and the inertia tensor from the radii of
+/// gyration and the products of inertia about G.
+/// @param[in] c case @param[in] volume_m3 displaced volume @param[in] cob_m centre of buoyancy, hull axes, z from the waterline
+MassProperties case_mass_properties(const SolveCase& c, double volume_m3, const Eigen::Vector3d& cob_m);
 
 struct ProblemOptions {
   int stations = 24;

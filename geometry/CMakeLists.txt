@@ -11,6 +11,7 @@ add_library(geometry_core STATIC
   offset_table.cpp
   segment_sweep.cpp
   design_frame.cpp
+  polyline.cpp
   svg.cpp
 )
 target_include_directories(geometry_core PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "geometry/loft.h"
 
+#include "geometry/polyline.h"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -59,36 +61,6 @@ void check_half_section(const HalfSection& s, const std::string& where) {
       throw InputError(where + ": point " + std::to_string(i + 1) +
                        " is above the previous one (or repeats it): points must go from the deck down to the keel");
   }
-}
-
-/// Resample a polyline by arc length to n points (first and last kept exactly).
-std::vector<Eigen::Vector2d> resample(const std::vector<Eigen::Vector2d>& p, int n) {
-  std::vector<double> s(p.size(), 0.0);
-  for (std::size_t i = 1; i < p.size(); ++i) s[i] = s[i - 1] + (p[i] - p[i - 1]).norm();
-  std::vector<Eigen::Vector2d> out(n);
-  std::size_t k = 0;
-  for (int j = 0; j < n; ++j) {
-    const double t = s.back() * j / (n - 1);
-    while (k + 2 < p.size() && s[k + 1] < t) ++k;
-    const double len = s[k + 1] - s[k];
-    const double u = len > 0 ? std::clamp((t - s[k]) / len, 0.0, 1.0) : 0.0;
-    out[j] = p[k] + u * (p[k + 1] - p[k]);
-  }
-  out.front() = p.front();
-  out.back() = p.back();
-  // Keep the corners (a flat bottom's bilge edge, a chine): the resampled point nearest in arc
-  // length to each corner sharper than 30 degrees moves onto it, so the section keeps its area.
-  std::vector<bool> taken(n, false);
-  taken.front() = taken.back() = true;
-  for (std::size_t i = 1; i + 1 < p.size(); ++i) {
-    const Eigen::Vector2d a = (p[i] - p[i - 1]).normalized(), b = (p[i + 1] - p[i]).normalized();
-    if (a.dot(b) > std::cos(M_PI / 6)) continue;
-    const int j = static_cast<int>(std::lround(s[i] / s.back() * (n - 1)));
-    if (j <= 0 || j >= n - 1 || taken[j]) continue;
-    out[j] = p[i];
-    taken[j] = true;
-  }
-  return out;
 }
 
 /// Ear-clipping triangulation (Meisters 1975) of a simple polygon in the (y, z) plane given by
@@ -329,7 +301,7 @@ TriangleMesh loft(const SectionOffsets& offsets, const LoftOptions& opt) {
     // Close the keel on the centreline if the offsets stop short of it (flat bottom given to its edge).
     if (s.points.back().x() > 0) s.points.emplace_back(0.0, s.points.back().y() - 1e-9 * std::max(1.0, s.points.back().y()));
     xs.push_back(s.x_m);
-    res.push_back(resample(s.points, P));
+    res.push_back(resample_by_arc_length(s.points, P));
   }
   // Interpolated stations per interval; bounded, so that absurd coordinates cannot ask for
   // billions of stations (found by fuzzing, tests/fuzz/corpus/mgf).

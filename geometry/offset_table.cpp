@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "geometry/offset_table.h"
 
+#include "geometry/polyline.h"
+
 #include "geometry/segment_sweep.h"
 
 #include <algorithm>
@@ -342,48 +344,131 @@ SectionPiece parse_contour_csv(const std::string& text, const std::string& path)
 
 std::string offset_table_to_csv(const OffsetTable& t) {
   std::ostringstream o;
-  o << "# driftstrip offsets, drift_deg " << num(t.drift_deg) << ", draft_m " << num(t.draft_m) << ", source " << t.source << " ("
-    << t.source_hash << "); travel frame, docs/conventions.md\n";
-  o << "station,x_m,piece,point,y_m,z_m\n";
+  // header first (pandas.read_csv); the provenance in columns of its own
+  o << "drift_deg,draft_m,station,x_m,piece,point,y_m,z_m\n";
   for (std::size_t s = 0; s < t.stations.size(); ++s)
     for (std::size_t k = 0; k < t.stations[s].pieces.size(); ++k) {
       const auto& pts = t.stations[s].pieces[k].points;
       for (std::size_t q = 0; q < pts.size(); ++q)
-        o << s + 1 << "," << num(t.stations[s].x_m) << "," << k + 1 << "," << q + 1 << "," << num(pts[q].x()) << ","
+        o << num(t.drift_deg) << "," << num(t.draft_m) << "," << s + 1 << "," << num(t.stations[s].x_m) << "," << k + 1 << "," << q + 1 << "," << num(pts[q].x()) << ","
           << num(pts[q].y()) << "\n";
     }
   return o.str();
 }
 
-std::string offset_table_to_pdstrip(const OffsetTable& t, std::vector<std::string>* warnings) {
-  // Layout read by pdstrip.f90 (Soeding & Bertram; e.g. eriove/pdstrip, lines 97, 107-108):
-  //   read(9,*) nse, sym, tg ; per section read(9,*) x, nof, ngap ; read(9,*) y(1:nof), z(1:nof)
-  // sym = F: the full section from the starboard waterline under the keel to the port waterline.
-  std::ostringstream o;  // the header is written last: stations without a waterline-piercing piece are left out
-  std::size_t written = 0;
+PdstripGeometry offset_table_to_pdstrip(const OffsetTable& t, const PdstripGeometryOptions& opt) {
+  if (opt.points < 5 || opt.points > kPdstripMaxPoints)
+    throw InputError("--points must be from 5 to " + std::to_string(kPdstripMaxPoints) + " (PDStrip's limit for a section)");
+  PdstripGeometry g;
+  struct Out {
+    double x;
+    std::vector<Eigen::Vector2d> pts;
+    std::vector<int> gaps;
+  };
+  std::vector<Out> sections;
+  auto shoelace = [](const std::vector<Eigen::Vector2d>& p) {
+    double a = 0;
+    for (std::size_t i = 0; i + 1 < p.size(); ++i) a += p[i].x() * p[i + 1].y() - p[i + 1].x() * p[i].y();
+    return a;
+  };
+  std::vector<double> areas;
   for (std::size_t s = 0; s < t.stations.size(); ++s) {
     const auto& st = t.stations[s];
-    const SectionPiece* best = nullptr;
-    for (const auto& p : st.pieces)
-      if (!p.submerged && (!best || p.area_m2() > best->area_m2())) best = &p;
-    if (st.pieces.size() > 1 && warnings)
-      warnings->push_back("station " + std::to_string(s + 1) +
-                          ": PDStrip takes one piece per section; only the largest waterline-piercing piece is written");
-    if (!best) {
-      if (warnings) warnings->push_back("station " + std::to_string(s + 1) + ": no waterline-piercing piece; left out of the PDStrip file");
-      continue;
+    const SectionPiece *best = nullptr, *bulb = nullptr;
+    int piercing = 0, submerged = 0;
+    for (const auto& p : st.pieces) {
+      if (p.submerged) {
+        ++submerged;
+        if (!bulb || p.area_m2() > bulb->area_m2()) bulb = &p;
+      } else {
+        ++piercing;
+        if (!best || p.area_m2() > best->area_m2()) best = &p;
+      }
     }
-    ++written;
-    if (best->points.size() > 100 && warnings)
-      warnings->push_back("station " + std::to_string(s + 1) + ": " + std::to_string(best->points.size()) +
-                          " points, more than PDStrip's 100 for an asymmetric section");
-    o << num(st.x_m) << " " << best->points.size() << " 0\n";
-    for (const auto& q : best->points) o << num(q.x()) << " ";
+    const std::string where = "station " + std::to_string(s + 1) + " (x = " + num(st.x_m) + " m)";
+    if (piercing > 1)
+      g.warnings.push_back(where + ": PDStrip takes one waterline-piercing piece per section; only the largest is written");
+    if (submerged > 1) g.warnings.push_back(where + ": PDStrip takes one submerged piece here; only the largest is written");
+    Out o{st.x_m, {}, {}};
+    if (best) {
+      // starboard waterline -> keel -> port waterline, evenly spaced (the cut's points come in pairs
+      // 0.015 m apart at the waterline, and there may be 270 of them)
+      o.pts = resample_by_arc_length(best->points, opt.points);
+      o.pts.front().y() = o.pts.back().y() = 0.0;  // PDStrip: first and last z equal zwl (to 1e-3)
+    }
+    if (bulb) {
+      // closed, counter-clockwise, first point repeated; joined in after the main point nearest to it,
+      // which is repeated after the loop: [main 1..j] [bulb 1..m, 1] [main j..n], gaps after j and j+m+1
+      std::vector<Eigen::Vector2d> loop = bulb->points;
+      loop.push_back(loop.front());
+      loop = resample_by_arc_length(loop, opt.submerged_points + 1);
+      loop.back() = loop.front();
+      if (shoelace(loop) < 0) std::reverse(loop.begin(), loop.end());
+      if (o.pts.empty()) {
+        o.pts = loop;  // a station with only a submerged piece: PDStrip takes a closed contour as submerged
+      } else {
+        std::size_t j = 0;
+        for (std::size_t i = 1; i < o.pts.size(); ++i)
+          if ((o.pts[i] - loop.front()).norm() < (o.pts[j] - loop.front()).norm()) j = i;
+        std::vector<Eigen::Vector2d> joined(o.pts.begin(), o.pts.begin() + j + 1);
+        joined.insert(joined.end(), loop.begin(), loop.end());
+        joined.insert(joined.end(), o.pts.begin() + j, o.pts.end());
+        o.gaps = {static_cast<int>(j + 1), static_cast<int>(j + 1 + loop.size())};
+        o.pts = std::move(joined);
+      }
+    }
+    if (o.pts.empty()) continue;
+    if (static_cast<int>(o.pts.size()) > kPdstripMaxPoints)
+      throw InputError(where + ": " + std::to_string(o.pts.size()) + " points with the submerged piece, more than PDStrip's " +
+                       std::to_string(kPdstripMaxPoints) + ": give fewer --points");
+    // PDStrip stops ("Frequency too high") when a panel is longer than about its reference draft tg
+    for (std::size_t i = 0; i + 1 < o.pts.size(); ++i) {
+      const bool gap = std::find(o.gaps.begin(), o.gaps.end(), static_cast<int>(i + 1)) != o.gaps.end();
+      if (!gap && (o.pts[i + 1] - o.pts[i]).norm() >= t.draft_m)
+        throw InputError(where + ": a panel of " + num((o.pts[i + 1] - o.pts[i]).norm()) + " m, longer than the draft " +
+                         num(t.draft_m) + " m that PDStrip allows: give more --points");
+    }
+    areas.push_back(best ? best->area_m2() : 0.0);
+    if (bulb) areas.back() += bulb->area_m2();
+    sections.push_back(std::move(o));
+  }
+  if (sections.empty()) throw InputError("no station has a wetted section to write for PDStrip");
+  // The tiny end sections at the ends of the wetted length, centred below the neighbouring keel: PDStrip
+  // integrates by the trapezoidal rule between its first and last section and takes them as the hull's ends.
+  auto tiny = [&](double x, const Out& next) {
+    double yk = 0, zk = 0;
+    for (const auto& p : next.pts)
+      if (p.y() < zk) zk = p.y(), yk = p.x();
+    const double w = opt.end_half_width_m;
+    return Out{x, {{yk - w, 0}, {yk - 0.7 * w, -0.7 * w}, {yk, -w}, {yk + 0.7 * w, -0.7 * w}, {yk + w, 0}}, {}};
+  };
+  if (t.x_min_m < sections.front().x - 1e-9) {
+    sections.insert(sections.begin(), tiny(t.x_min_m, sections.front()));
+    areas.insert(areas.begin(), 0.0);
+  }
+  if (t.x_max_m > sections.back().x + 1e-9) {
+    sections.push_back(tiny(t.x_max_m, sections.back()));
+    areas.push_back(0.0);
+  }
+  if (static_cast<int>(sections.size()) > kPdstripMaxSections)
+    throw InputError(std::to_string(sections.size()) + " sections with the two end sections, more than PDStrip's " +
+                     std::to_string(kPdstripMaxSections) + ": cut fewer --stations");
+  std::ostringstream o;
+  o << sections.size() << " F " << num(t.draft_m) << "\n";
+  for (const auto& s : sections) {
+    o << num(s.x) << " " << s.pts.size() << " " << s.gaps.size();
+    for (int gp : s.gaps) o << " " << gp;
     o << "\n";
-    for (const auto& q : best->points) o << num(q.y()) << " ";
+    for (std::size_t i = 0; i < s.pts.size(); ++i) o << (i ? " " : "") << num(s.pts[i].x());
+    o << "\n";
+    for (std::size_t i = 0; i < s.pts.size(); ++i) o << (i ? " " : "") << num(s.pts[i].y());
     o << "\n";
   }
-  return std::to_string(written) + " F " + num(t.draft_m) + "\n" + o.str();
+  for (std::size_t i = 0; i + 1 < sections.size(); ++i)
+    g.trapezoid_volume_m3 += 0.5 * (areas[i] + areas[i + 1]) * (sections[i + 1].x - sections[i].x);
+  g.text = o.str();
+  g.sections = static_cast<int>(sections.size());
+  return g;
 }
 
 std::string offset_table_to_half_breadth_table(const OffsetTable& t, int waterlines) {

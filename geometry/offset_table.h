@@ -53,10 +53,33 @@ std::string offset_table_to_text(const OffsetTable& t);
 OffsetTable parse_offset_table(const std::string& text, const std::string& name);
 /// Tidy CSV: station,x_m,piece,point,y_m,z_m (one row per contour point).
 std::string offset_table_to_csv(const OffsetTable& t);
-/// PDStrip geometry input (Soeding & Bertram): "nse sym tg", then per section "x nof ngap" and
-/// the y and z lists; asymmetric sections (sym = F), z from the waterline (set zwl = 0 in
-/// pdstrip.inp). Only the waterline-piercing piece of largest area is written per station.
-std::string offset_table_to_pdstrip(const OffsetTable& t, std::vector<std::string>* warnings = nullptr);
+/// Options of offset_table_to_pdstrip.
+struct PdstripGeometryOptions {
+  int points = 60;                      ///< points per waterline-piercing piece, evenly spaced by arc length
+  int submerged_points = 16;            ///< points of a fully submerged piece (bulb, dome) joined in by gaps
+  double end_half_width_m = 0.01;       ///< half-width of the tiny end sections (PDStrip needs > 1 cm of width)
+};
+
+/// PDStrip's limits (pdstrip.f90 of 2014: nsemax = 100, nof <= 100 for sym = F).
+inline constexpr int kPdstripMaxSections = 100;
+inline constexpr int kPdstripMaxPoints = 100;
+
+/// What offset_table_to_pdstrip wrote.
+struct PdstripGeometry {
+  std::string text;                   ///< the geometry file
+  int sections = 0;                   ///< written, the two tiny end sections included
+  double trapezoid_volume_m3 = 0;     ///< PDStrip's trapezoidal sum of the written areas along x
+  std::vector<std::string> warnings;  ///< pieces left out, and the like
+};
+
+/// PDStrip geometry input (Soeding & Bertram; pdstrip.f90 reads "nse sym tg", then per section "x nof ngap
+/// gap(1:ngap)" and the y and z lists): asymmetric sections (sym = F) from the starboard waterline under the keel
+/// to the port waterline, z from the waterline (zwl = 0 in pdstrip.inp), aft to forward. Each piercing piece is
+/// resampled to `points` points by arc length; one fully submerged piece per station is joined in through two
+/// gaps; tiny sections at the two ends of the wetted length close PDStrip's trapezoidal integration along x,
+/// which treats its first and last section as the hull's ends (PDStrip manual, section 21.2).
+/// @throws InputError when a limit of PDStrip is exceeded (sections, points, panels longer than the draft)
+PdstripGeometry offset_table_to_pdstrip(const OffsetTable& t, const PdstripGeometryOptions& opt = {});
 /// The classic table (thesis Table 3.2): per station and waterline, starboard and port half-breadths.
 std::string offset_table_to_half_breadth_table(const OffsetTable& t, int waterlines);
 

@@ -338,6 +338,38 @@ TEST(Cli, OvertakenWavesAreSolvedAndNaturalPeriodsAreTheShips) {
   EXPECT_EQ(periods("[30, 60]"), p0);
 }
 
+TEST(Cli, PdstripExportWithItsInputFile) {
+  // --format pdstrip --pdstrip-case: the geometry and a pdstrip.inp beside it whose records are those
+  // pdstrip.f90 reads (docs/formats.md#offset-table-pdstrip---format-pdstrip).
+  const std::string dir = ::testing::TempDir() + "/driftstrip_pdstrip";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string c = write_case("pd.toml", "", "");
+  const RunResult r = run("offsets " + std::string(DRIFTSTRIP_SOURCE_DIR) + "/meshes/wigley3.stl --draft 0.1875 --drift 5 --stations 10 "
+                          "--format pdstrip --points 30 -o " + dir + "/hull.pdstrip --pdstrip-case " + c);
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("wrote 12 stations"), std::string::npos) << r.out;
+  const std::string geo = slurp(dir + "/hull.pdstrip");
+  EXPECT_EQ(geo.rfind("12 F 0.1875\n", 0), 0u) << geo.substr(0, 40);
+  std::istringstream inp(slurp(dir + "/pdstrip.inp"));
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(inp, l);) lines.push_back(l);
+  ASSERT_EQ(lines.size(), 16u) << "records 1-9 and 11-17 of pdstrip.f90 (no drag coefficients with steepness 0, no seaways with lsign = f)";
+  EXPECT_EQ(lines[0], "0 t t f");
+  EXPECT_EQ(lines[4], "'hull.pdstrip'");
+  EXPECT_EQ(lines[7].rfind("0 0 0 0 0 0 0 0 0 0 0 0 ", 0), 0u) << "one flow-separation flag per section";
+  std::istringstream mass(lines[6]);
+  double m, xg, yg, zg;
+  mass >> m >> xg >> yg >> zg;
+  EXPECT_NEAR(zg, 0.12 - 0.1875, 1e-9) << "KG - T: z from the waterline";
+  EXPECT_EQ(lines[14].rfind("4 ", 0), 0u) << "the case's four wave lengths";
+  EXPECT_EQ(lines[15].rfind("1 1.08", 0), 0u) << "one speed, Fn 0.2 of L = 3 m";
+  const RunResult bad = run("offsets " + std::string(DRIFTSTRIP_SOURCE_DIR) + "/meshes/wigley3.stl --draft 0.1875 --stations 10 "
+                            "--format pdstrip --points 200 -o " + dir + "/x.pdstrip");
+  EXPECT_EQ(bad.status, 2) << bad.out;
+  EXPECT_NE(bad.out.find("--points must be from 5 to 100"), std::string::npos) << bad.out;
+}
+
 TEST(Cli, BadCaseFilesNameTheKeyAndLeaveNoOutput) {
   struct Bad {
     std::string from, to, expect;
