@@ -14,6 +14,7 @@ add_library(driftstrip_app STATIC
   cmd_solve.cpp
   solve_report.cpp
   pdstrip_input.cpp
+  wamit_output.cpp
   solve_setup.cpp
 )
 target_include_directories(driftstrip_app PUBLIC ${PROJECT_SOURCE_DIR})

@@ -362,9 +362,10 @@ SolveCase parse_case(const std::string& text, const std::string& path, bool chec
   }
   {
     Section s(table_of("output"), "output", path);
-    s.set_hint("plots, offsets");
+    s.set_hint("plots, offsets, wamit");
     if (auto v = s.boolean("plots")) c.plots = *v;
     if (auto v = s.boolean("offsets")) c.offsets = *v;
+    if (auto v = s.boolean("wamit")) c.wamit = *v;
     s.no_unknown_keys();
   }
   return c;

@@ -47,6 +47,7 @@ struct SolveCase {
   // [output]
   bool plots = true;
   bool offsets = true;  ///< write the offset table and body plan per drift angle
+  bool wamit = false;   ///< write WAMIT-format files per drift angle and speed (docs/formats.md#wamit-files)
   /// Line of each key given, as "table.key" (e.g. "hull.draft_m"), for messages about values that are
   /// read correctly but turn out unusable later (an unstable KG, a draft above the deck).
   std::map<std::string, int> key_lines;

@@ -19,6 +19,7 @@
 #include "apps/progress.h"
 #include "apps/solve_report.h"
 #include "apps/solve_setup.h"
+#include "apps/wamit_output.h"
 #include "geometry/atomic_file.h"
 #include "geometry/hydrostatics.h"
 #include "geometry/slicing.h"
@@ -36,6 +37,17 @@ std::string g17(double v) {
   char b[40];
   std::snprintf(b, sizeof b, "%.10g", v);
   return b;
+}
+
+/// A 5x5 matrix as rows (sway, heave, roll, pitch, yaw), for summary.json.
+nlohmann::json matrix_json(const Matrix5d& m) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (int i = 0; i < 5; ++i) {
+    std::vector<double> row;
+    for (int j = 0; j < 5; ++j) row.push_back(m(i, j));
+    rows.push_back(row);
+  }
+  return rows;
 }
 
 struct SolveArgs {
@@ -222,6 +234,9 @@ int run_solve(const SolveArgs& a) {
     summary["hydrostatics"]["block_coefficient"] = h0->block_coefficient;
   }
   summary["mass"] = {{"mass_kg", mh.mass_kg},
+                     {"mass_matrix_hull", matrix_json(rigid_body_mass_matrix(mh))},
+                     {"restoring_matrix_hull", matrix_json(hydrostatic_restoring(hd, mh))},
+                     {"matrices", "about the origin (midship, waterline), modes sway, heave, roll, pitch, yaw; SI"},
                      {"cog_m_hull_frame_from_waterline", {mh.cog_m.x(), mh.cog_m.y(), mh.cog_m.z()}},
                      {"kg_m", c.kg_m},
                      {"radius_of_gyration_m", {k.x(), k.y(), k.z()}}};
@@ -361,10 +376,28 @@ int run_solve(const SolveArgs& a) {
         }
       }
     if (table) natural = natural_periods(solver, beta);  // a table has only its own cut
+    if (c.wamit) {
+      // one WAMIT file set per drift angle and speed (the format has no speed: docs/formats.md#wamit-files)
+      fs::create_directories(tmp / "wamit");
+      for (double speed : speeds) {
+        WamitSet ws;
+        ws.rho_kg_m3 = c.rho_kg_m3;
+        ws.g_m_s2 = c.g_m_s2;
+        ws.mass = rotate_mass_about_z(mh, -beta);
+        ws.restoring = solver.restoring_matrix();
+        for (double chi : c.heading_deg)
+          for (const auto& r : results[{beta_deg, chi, speed}])
+            if (r.solved) ws.waves.push_back(&r);
+        write_wamit(tmp / "wamit", fmt::format("beta{:g}_fn{:.3f}", beta_deg, speed / std::sqrt(c.g_m_s2 * c.lpp_m)), ws);
+      }
+    }
+
     nlohmann::json d;
     d["drift_deg"] = beta_deg;
     d["stations"] = solver.stations().size();
     d["section_solves"] = solver.section_solves();
+    d["mass_matrix_travel"] = matrix_json(solver.mass_matrix());
+    d["restoring_matrix_travel"] = matrix_json(solver.restoring_matrix());
     per_drift.push_back(d);
   }
   progress.finish();
@@ -398,6 +431,8 @@ int run_solve(const SolveArgs& a) {
     for (const auto& [name, what] : summary["files"].items()) readme += name + "\n  " + what.get<std::string>() + "\n";
     readme += "plots/\n  SVG plots of the RAOs and exciting forces, one curve per drift angle (index.html shows them all)\n";
     if (c.offsets) readme += "offsets/\n  the offset table of each drift angle (docs/formats.md) and their body plans\n";
+    if (c.wamit)
+      readme += "wamit/\n  WAMIT-format files beta{B}_fn{FN}.1 .3 .4 .hst .frc per drift angle and speed, travel axes, ULEN = 1\n";
     write_file_atomic((tmp / "README.txt").string(), readme);
   }
   // Replace an earlier result only once the new one is complete: move it aside, move the new one in.

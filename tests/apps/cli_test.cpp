@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <set>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -368,6 +369,79 @@ TEST(Cli, PdstripExportWithItsInputFile) {
                             "--format pdstrip --points 200 -o " + dir + "/x.pdstrip");
   EXPECT_EQ(bad.status, 2) << bad.out;
   EXPECT_NE(bad.out.find("--points must be from 5 to 100"), std::string::npos) << bad.out;
+}
+
+/// Whitespace-separated numbers of every line of a file.
+std::vector<std::vector<double>> numeric_rows(const std::string& path) {
+  std::vector<std::vector<double>> rows;
+  std::istringstream in(slurp(path));
+  for (std::string l; std::getline(in, l);) {
+    std::istringstream ls(l);
+    std::vector<double> r;
+    for (double v; ls >> v;) r.push_back(v);
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+TEST(Cli, WamitFilesReadBackByTheFormatsDefinition) {
+  // WAMIT v7 numeric output (docs/formats.md#wamit-files), read as OpenFAST's HydroDyn reads it: no header;
+  // .1 "PER I J Abar [Bbar]" with the blocks PER = -1 and 0 first, Abar = A / rho, Bbar = B / (rho omega) with
+  // ULEN = 1; .3 "PER BETA I Mod Pha Re Im" with Xbar = X / (rho g A); .hst "I J Cbar", Cbar = C / (rho g).
+  const std::string out = ::testing::TempDir() + "/driftstrip_wamit";
+  std::filesystem::remove_all(out);
+  const std::string c = write_case("wamit.toml", "froude = [0.2]", "froude = [0.0]");
+  edit_file(c, "[sections]", "[output]\nwamit = true\n[sections]");
+  const RunResult r = run("solve " + c + " -o " + out);
+  ASSERT_EQ(r.status, 0) << r.out;
+  const std::string root = out + "/wamit/beta0_fn0.000";
+  const double rho = 1000;
+  const auto one = numeric_rows(root + ".1");
+  ASSERT_EQ(one.size(), 25u * (2 + 4)) << "blocks -1, 0 and the four frequencies, 25 mode pairs each";
+  EXPECT_EQ(one[0][0], -1.0);
+  EXPECT_EQ(one[0].size(), 4u);
+  EXPECT_EQ(one[25][0], 0.0);
+  EXPECT_EQ(one[50].size(), 5u);
+  std::set<double> periods1;
+  for (std::size_t k = 50; k < one.size(); ++k) periods1.insert(one[k][0]);
+  const auto three = numeric_rows(root + ".3");
+  ASSERT_EQ(three.size(), 4u * 2 * 5) << "waves x headings x modes";
+  std::set<double> periods3;
+  for (const auto& row : three) {
+    ASSERT_EQ(row.size(), 7u);
+    periods3.insert(row[0]);
+    EXPECT_NEAR(row[3], std::hypot(row[5], row[6]), 2e-6 * row[3] + 1e-12) << "Mod and Re, Im agree";
+  }
+  EXPECT_EQ(periods1, periods3) << "OpenFAST matches the periods of .3 to those of .1 exactly";
+  // against the CSV files: heave-heave added mass, and the heave force of the first row
+  std::istringstream coef(slurp(out + "/coefficients.csv"));
+  std::string line;
+  std::getline(coef, line);
+  double a33 = NAN, w33 = NAN;
+  while (std::getline(coef, line))
+    if (line.find(",heave,heave,") != std::string::npos) {
+      std::vector<std::string> cells;
+      std::stringstream ss(line);
+      for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
+      w33 = std::stod(cells[3]);
+      a33 = std::stod(cells[6]);
+      break;
+    }
+  bool found = false;
+  for (std::size_t k = 50; k < one.size(); ++k)
+    if (std::abs(one[k][0] - 2 * M_PI / w33) < 1e-5 * one[k][0] && one[k][1] == 3 && one[k][2] == 3) {
+      EXPECT_NEAR(one[k][3], a33 / rho, 1e-6 * std::abs(a33 / rho));
+      found = true;
+    }
+  EXPECT_TRUE(found);
+  const auto hst = numeric_rows(root + ".hst");
+  ASSERT_EQ(hst.size(), 25u);
+  EXPECT_EQ(hst[6][0], 3.0);
+  EXPECT_EQ(hst[6][1], 3.0);
+  // C33 = rho g Awp: the Wigley III waterplane, Cw 0.693 (Journee 1992), L 3 m, B 0.3 m
+  EXPECT_NEAR(hst[6][2], 0.693 * 3.0 * 0.3, 0.01 * 0.693 * 3.0 * 0.3);
+  EXPECT_TRUE(std::filesystem::exists(root + ".4"));
+  EXPECT_TRUE(std::filesystem::exists(root + ".frc"));
 }
 
 TEST(Cli, BadCaseFilesNameTheKeyAndLeaveNoOutput) {
