@@ -150,7 +150,9 @@ int run_hydrostatics(const HydroArgs& a) {
     return kExitOk;
   }
   // Six significant digits, so that a model-scale hull keeps its digits (0.826712 m^3, not 0.83).
-  auto g6 = [](double v) { return fmt::format("{:.6g}", v); };
+  // A coordinate that is round-off of zero (the y of the centre of buoyancy of a symmetric hull, 1e-15 m) is 0.
+  const double tiny = 1e-9 * h.waterline_length_m;
+  auto g6 = [tiny](double v) { return fmt::format("{:.6g}", std::abs(v) < tiny ? 0.0 : v); };
   fmt::print("hydrostatics of {} (frame and units: docs/conventions.md)\n", a.mesh);
   fmt::print("  waterline z          {:>12} m    (draft above the baseline z = 0; lowest point z = {})\n", g6(zw), g6(h.keel_z_m));
   fmt::print("  volume               {:>12} m^3\n", g6(h.volume_m3));
