@@ -149,8 +149,9 @@ TEST(Cli, SolveWritesTheDocumentedOutputs) {
     ++rows;
     EXPECT_EQ(line.find("nan"), std::string::npos) << line;
     // beta = 0, head seas: sway, roll and yaw are round-off, their phase is written as 0, not noise
-    if (line.rfind("0,180,", 0) == 0 && (line.find(",sway,") != std::string::npos || line.find(",yaw,") != std::string::npos))
+    if (line.rfind("0,180,", 0) == 0 && (line.find(",sway,") != std::string::npos || line.find(",yaw,") != std::string::npos)) {
       EXPECT_NE(line.find(",0,"), std::string::npos) << line;
+    }
   }
   EXPECT_EQ(rows, 2 * 4 * 2 * 5);  // headings x waves x frames x modes
   // identical results with one and two threads
@@ -270,7 +271,7 @@ TEST(Cli, EveryCommandRunsTheSameCheck) {
   const RunResult j = run("check " + path + " --json");
   EXPECT_NE(j.out.find("\"kind\": \"self-intersections\""), std::string::npos) << j.out;
   EXPECT_NE(j.out.find("\"centroids_m\""), std::string::npos) << j.out;
-  for (const std::string cmd : {"hydrostatics " + path + " --draft 1", "offsets " + path + " --draft 1 --stations 6"}) {
+  for (const std::string& cmd : {"hydrostatics " + path + " --draft 1", "offsets " + path + " --draft 1 --stations 6"}) {
     const RunResult r = run(cmd);
     EXPECT_EQ(r.status, 1) << cmd << ": " << r.out;
     EXPECT_NE(r.out.find("--accept-defects self-intersections"), std::string::npos) << r.out;

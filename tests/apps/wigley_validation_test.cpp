@@ -56,8 +56,9 @@ void compare(const std::string& mesh, const std::vector<Measured>& data) {
     if (!std::isnan(d.pitch)) std::printf(", pitch'' %.3f (measured %.2f)", pitch, d.pitch);
     std::printf("\n");
     EXPECT_NEAR(heave, d.heave, 0.15 * d.heave + 0.02) << mesh << " Fn " << d.fn << " lambda/L " << d.lambda_over_l;
-    if (!std::isnan(d.pitch))
+    if (!std::isnan(d.pitch)) {
       EXPECT_NEAR(pitch, d.pitch, 0.15 * d.pitch + 0.02) << mesh << " Fn " << d.fn << " lambda/L " << d.lambda_over_l;
+    }
   }
 }
 

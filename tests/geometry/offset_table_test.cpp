@@ -169,7 +169,9 @@ TEST(OffsetTable, PdstripGeometryWithinPdstripsLimits) {
     EXPECT_NEAR(secs.back().x, t.x_max_m, 1e-9);
     for (std::size_t i = 0; i < secs.size(); ++i) {
       const auto& s = secs[i];
-      if (i) EXPECT_GT(s.x, secs[i - 1].x);
+      if (i) {
+        EXPECT_GT(s.x, secs[i - 1].x);
+      }
       ASSERT_LE(s.y.size(), 100u);
       EXPECT_EQ(s.z.front(), 0.0);
       EXPECT_EQ(s.z.back(), 0.0);
