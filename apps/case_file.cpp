@@ -281,10 +281,10 @@ SolveCase parse_case(const std::string& text, const std::string& path, bool chec
   {
     Section s(table_of("environment"), "environment", path);
     s.set_hint("rho_kg_m3, g_m_s2");
-    if (auto v = s.number("rho_kg_m3")) c.rho_kg_m3 = *v;
-    if (auto v = s.number("g_m_s2")) c.g_m_s2 = *v;
-    if (!(c.rho_kg_m3 > 0)) s.fail("rho_kg_m3", "must be positive");
-    if (!(c.g_m_s2 > 0)) s.fail("g_m_s2", "must be positive");
+    if (auto v = s.number("rho_kg_m3")) c.fluid.rho_kg_m3 = *v;
+    if (auto v = s.number("g_m_s2")) c.fluid.g_m_s2 = *v;
+    if (!(c.fluid.rho_kg_m3 > 0)) s.fail("rho_kg_m3", "must be positive");
+    if (!(c.fluid.g_m_s2 > 0)) s.fail("g_m_s2", "must be positive");
     s.no_unknown_keys();
   }
   {

@@ -4,6 +4,8 @@
 /// The TOML case file of `driftstrip solve` (docs/formats.md#case-file), read with toml++ and
 /// validated: every error names the key (and line) and what was expected.
 #include <Eigen/Dense>
+
+#include "solver/waves.h"
 #include <map>
 #include <optional>
 #include <string>
@@ -29,7 +31,7 @@ struct SolveCase {
   Eigen::Vector3d products_of_inertia_kg_m2{0, 0, 0};  ///< Ixy, Ixz, Iyz about G, hull axes
   std::optional<double> mass_kg;                       ///< default rho * volume
   // [environment]
-  double rho_kg_m3 = 1025.0, g_m_s2 = 9.81;
+  Fluid fluid;  ///< rho_kg_m3, g_m_s2
   // [sections]
   int stations = 24;
   int panels = 60;

@@ -128,7 +128,7 @@ int run_solve(const SolveArgs& a) {
     if (std::abs(table->draft_m - c.draft_m) > 1e-6 * c.draft_m)
       throw InputError(c.case_path + ": [hull] draft_m = " + g17(c.draft_m) + " m, but the offset table is cut at " +
                        g17(table->draft_m) + " m");
-    hd = table_hydrostatics_hull(*table, c.rho_kg_m3, c.g_m_s2);
+    hd = table_hydrostatics_hull(*table, c.fluid.rho_kg_m3, c.fluid.g_m_s2);
     for (const auto& st : table->stations) {
       const auto hb = half_breadths(st, 0.0);
       if (!std::isnan(hb[0])) breadth = std::max(breadth, hb[0] + hb[1]);
@@ -142,7 +142,7 @@ int run_solve(const SolveArgs& a) {
     zw = c.draft_m;  // the draft is measured from the baseline z = 0: it is the waterline z
     mesh = load_hull(c.mesh_path, fa, zw);
     HydrostaticsOptions hopt;
-    hopt.rho_kg_m3 = c.rho_kg_m3;
+    hopt.rho_kg_m3 = c.fluid.rho_kg_m3;
     hopt.lpp_m = c.lpp_m;
     try {
       h0 = compute_hydrostatics(mesh, zw, hopt);
@@ -151,7 +151,7 @@ int run_solve(const SolveArgs& a) {
                        " (mesh " + c.mesh_path + ")");
     }
     warn_design_frame(c.mesh_path, mesh, *h0, true);
-    hd = hydrostatic_data(*h0, c.rho_kg_m3, c.g_m_s2);
+    hd = hydrostatic_data(*h0, c.fluid.rho_kg_m3, c.fluid.g_m_s2);
     breadth = h0->waterline_breadth_m;
   }
   const double volume = hd.volume_m3;
@@ -165,13 +165,13 @@ int run_solve(const SolveArgs& a) {
                              " m above the baseline): the ship is unstable (GM = " + g17(gm) + " m)");
   if (c.mass_kg) {
     // with a mass other than rho V the roll restoring is rho g (int y^2 dA + V z_B) - m g z_G
-    const double c44 = c.rho_kg_m3 * c.g_m_s2 * (hd.int_y2_dA_m4 + volume * cob.z()) - *c.mass_kg * c.g_m_s2 * z_g;
+    const double c44 = c.fluid.rho_kg_m3 * c.fluid.g_m_s2 * (hd.int_y2_dA_m4 + volume * cob.z()) - *c.mass_kg * c.fluid.g_m_s2 * z_g;
     if (!(c44 > 0))
       throw UnusableInputError(c.where("mass", "mass_kg") + " = " + g17(*c.mass_kg) + " kg with kg_m = " + g17(c.kg_m) +
                                " m leaves no roll restoring (C44 = " + g17(c44) + " N m): the ship is unstable");
-    if (std::abs(*c.mass_kg / (c.rho_kg_m3 * volume) - 1) > 0.01)
+    if (std::abs(*c.mass_kg / (c.fluid.rho_kg_m3 * volume) - 1) > 0.01)
       fmt::print(stderr, "warning: mass_kg differs from rho V = {:.6g} kg by more than 1 %: the ship does not float at the given draft\n",
-                 c.rho_kg_m3 * volume);
+                 c.fluid.rho_kg_m3 * volume);
   }
 
   const MassProperties mh = case_mass_properties(c, volume, cob);
@@ -183,10 +183,10 @@ int run_solve(const SolveArgs& a) {
         mh.cog_m.x(), cob.x());
 
   std::vector<double> speeds;
-  for (double f : c.froude) speeds.push_back(f * std::sqrt(c.g_m_s2 * c.lpp_m));
+  for (double f : c.froude) speeds.push_back(f * std::sqrt(c.fluid.g_m_s2 * c.lpp_m));
   for (double kn : c.speed_kn) speeds.push_back(kn * 1852.0 / 3600.0);
   std::vector<double> omegas = c.omega_rad_s;
-  for (double r : c.wavelength_over_lpp) omegas.push_back(std::sqrt(c.g_m_s2 * 2 * M_PI / (r * c.lpp_m)));
+  for (double r : c.wavelength_over_lpp) omegas.push_back(std::sqrt(c.fluid.g_m_s2 * 2 * M_PI / (r * c.lpp_m)));
 
   std::ostringstream raos, exc, coef;
   const std::string keys = "drift_deg,heading_deg,froude,speed_m_s,omega_rad_s,omega_e_rad_s,wavelength_over_lpp,frame,mode,";
@@ -203,8 +203,7 @@ int run_solve(const SolveArgs& a) {
   report.speed_m_s = speeds;
   report.lpp_m = c.lpp_m;
   report.breadth_m = breadth;
-  report.rho_kg_m3 = c.rho_kg_m3;
-  report.g_m_s2 = c.g_m_s2;
+  report.fluid = c.fluid;
   nlohmann::json summary;
   summary["conventions"] = "docs/conventions.md";
   summary["driftstrip_version"] = kVersion;
@@ -222,7 +221,7 @@ int run_solve(const SolveArgs& a) {
   summary["hydrostatics"] = {
       {"draft_m", c.draft_m},
       {"volume_m3", volume},
-      {"displacement_t", c.rho_kg_m3 * volume / 1000},
+      {"displacement_t", c.fluid.rho_kg_m3 * volume / 1000},
       {"center_of_buoyancy_m_from_waterline", {cob.x(), cob.y(), cob.z()}},
       {"waterplane_area_m2", hd.waterplane_area_m2},
       {"center_of_flotation_m", {hd.int_x_dA_m3 / hd.waterplane_area_m2, hd.int_y_dA_m3 / hd.waterplane_area_m2}},
@@ -241,8 +240,8 @@ int run_solve(const SolveArgs& a) {
                      {"kg_m", c.kg_m},
                      {"radius_of_gyration_m", {k.x(), k.y(), k.z()}}};
   summary["inputs"] = {{"lpp_m", c.lpp_m},
-                       {"rho_kg_m3", c.rho_kg_m3},
-                       {"g_m_s2", c.g_m_s2},
+                       {"rho_kg_m3", c.fluid.rho_kg_m3},
+                       {"g_m_s2", c.fluid.g_m_s2},
                        {"stations", c.stations},
                        {"panels", c.panels},
                        {"spacing", c.spacing},
@@ -266,10 +265,10 @@ int run_solve(const SolveArgs& a) {
   po.stations = c.stations;
   po.panels = c.panels;
   po.spacing = c.spacing == "cosine" ? StationSpacing::Cosine : StationSpacing::Uniform;
-  po.rho_kg_m3 = c.rho_kg_m3;
-  po.g_m_s2 = c.g_m_s2;
+  po.rho_kg_m3 = c.fluid.rho_kg_m3;
+  po.g_m_s2 = c.fluid.g_m_s2;
   po.irregular_frequency_removal = c.irregular_frequency_removal;
-  po.roll_critical_fraction = c.roll_critical_fraction;
+  po.roll_damping = std::make_shared<FractionOfCriticalRollDamping>(c.roll_critical_fraction);
   po.lpp_m = c.lpp_m;
   po.source = c.mesh_path;
   // Hull-frame mass and restoring: the natural periods are the ship's own. At zero speed the drift
@@ -323,7 +322,7 @@ int run_solve(const SolveArgs& a) {
       std::vector<double> we;
       for (double speed : speeds)
         for (double chi : c.heading_deg)
-          for (double w : omegas) we.push_back(make_wave_condition(w, speed, chi * M_PI / 180.0, c.g_m_s2).omega_e_rad_s);
+          for (double w : omegas) we.push_back(make_wave_condition(w, speed, chi * M_PI / 180.0, c.fluid.g_m_s2).omega_e_rad_s);
       check_interrupt();
       try {
         solver.precompute(we, threads, [] { return interrupted(); });
@@ -381,14 +380,13 @@ int run_solve(const SolveArgs& a) {
       fs::create_directories(tmp / "wamit");
       for (double speed : speeds) {
         WamitSet ws;
-        ws.rho_kg_m3 = c.rho_kg_m3;
-        ws.g_m_s2 = c.g_m_s2;
+        ws.fluid = c.fluid;
         ws.mass = rotate_mass_about_z(mh, -beta);
         ws.restoring = solver.restoring_matrix();
         for (double chi : c.heading_deg)
           for (const auto& r : results[{beta_deg, chi, speed}])
             if (r.solved) ws.waves.push_back(&r);
-        write_wamit(tmp / "wamit", fmt::format("beta{:g}_fn{:.3f}", beta_deg, speed / std::sqrt(c.g_m_s2 * c.lpp_m)), ws);
+        write_wamit(tmp / "wamit", fmt::format("beta{:g}_fn{:.3f}", beta_deg, speed / std::sqrt(c.fluid.g_m_s2 * c.lpp_m)), ws);
       }
     }
 
@@ -409,7 +407,7 @@ int run_solve(const SolveArgs& a) {
   summary["natural_period_note"] =
       "zero speed, hull frame, from the hull's own sections (cut across its centreline); the same for every drift angle";
   // Closed form without added mass, T = 2 pi kxx / sqrt(g GM) (e.g. Lewis 1989, PNA III, ch. 8).
-  summary["roll_natural_period_closed_form_no_added_mass_s"] = 2 * M_PI * k.x() / std::sqrt(c.g_m_s2 * gm);
+  summary["roll_natural_period_closed_form_no_added_mass_s"] = 2 * M_PI * k.x() / std::sqrt(c.fluid.g_m_s2 * gm);
   write_file_atomic((tmp / "raos.csv").string(), raos.str());
   write_file_atomic((tmp / "excitation.csv").string(), exc.str());
   write_file_atomic((tmp / "coefficients.csv").string(), coef.str());

@@ -15,11 +15,11 @@ std::string pdstrip_input(const SolveCase& c, const OffsetTable& t, const MassPr
   // Records as pdstrip.f90 reads them (list-directed, one READ per line; manual section 21.1). Records 2 to 5 carry
   // no trailing comment (the 2006 code read them in one READ).
   std::vector<double> speeds;
-  for (double f : c.froude) speeds.push_back(f * std::sqrt(c.g_m_s2 * c.lpp_m));
+  for (double f : c.froude) speeds.push_back(f * std::sqrt(c.fluid.g_m_s2 * c.lpp_m));
   for (double kn : c.speed_kn) speeds.push_back(kn * 1852.0 / 3600.0);
   std::vector<double> lambda;
   for (double r : c.wavelength_over_lpp) lambda.push_back(r * c.lpp_m);
-  for (double w : c.omega_rad_s) lambda.push_back(2 * M_PI * c.g_m_s2 / (w * w));  // deep water
+  for (double w : c.omega_rad_s) lambda.push_back(2 * M_PI * c.fluid.g_m_s2 / (w * w));  // deep water
   std::sort(lambda.begin(), lambda.end());
   if (lambda.size() > 200) throw InputError(c.case_path + ": PDStrip takes at most 200 wave lengths, the case has " + std::to_string(lambda.size()));
   if (speeds.size() > 50) throw InputError(c.case_path + ": PDStrip takes at most 50 speeds");
@@ -35,7 +35,7 @@ std::string pdstrip_input(const SolveCase& c, const OffsetTable& t, const MassPr
   o += "0 t t f\n";  // npres (no pressures), sectionresults, transfer functions, no seaways
   o += fmt::format("driftstrip beta={:g} deg T={:g} m {}\n", t.drift_deg, t.draft_m, t.source).substr(0, 80);
   if (o.back() != '\n') o += "\n";
-  o += fmt::format("{:.10g} {:.10g} 0 -1e6 {:.10g}\n", c.g_m_s2, c.rho_kg_m3 / 1000.0, -0.5 * t.draft_m);
+  o += fmt::format("{:.10g} {:.10g} 0 -1e6 {:.10g}\n", c.fluid.g_m_s2, c.fluid.rho_kg_m3 / 1000.0, -0.5 * t.draft_m);
   o += "7 -90 -60 -30 0 30 60 90\n";
   o += "'" + geometry_file + "'\n";
   o += "f                 one mass record for the whole ship\n";

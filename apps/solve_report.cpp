@@ -45,7 +45,7 @@ const char* force_scale_label(int j) {
 }
 
 double force_scale(const SolveReport& r, int j) {
-  const double rgA = r.rho_kg_m3 * r.g_m_s2, L = r.lpp_m, B = r.breadth_m;
+  const double rgA = r.fluid.rho_kg_m3 * r.fluid.g_m_s2, L = r.lpp_m, B = r.breadth_m;
   const double s[5] = {rgA * L * B, rgA * L * B, rgA * L * B * B, rgA * L * L * B, rgA * L * L * B};
   return s[j];
 }
@@ -61,7 +61,7 @@ int write_solve_report(const SolveReport& r, const std::filesystem::path& dir) {
   fs::create_directories(dir / "plots");
   int count = 0;
   std::string body;  // the figures of index.html
-  const double g = r.g_m_s2, L = r.lpp_m;
+  const double g = r.fluid.g_m_s2, L = r.lpp_m;
   // lambda/L <-> wave period T = sqrt(2 pi lambda / g) in deep water
   TopAxis period{"wave period T (s)", [g, L](double q) { return std::sqrt(2 * M_PI * q * L / g); },
                  [g, L](double t) { return g * t * t / (2 * M_PI * L); }};

@@ -17,7 +17,8 @@ namespace driftstrip::app {
 struct SolveReport {
   std::string case_name;                 ///< shown in the page title
   std::vector<double> drift_deg, heading_deg, speed_m_s;
-  double lpp_m = 0, breadth_m = 0, rho_kg_m3 = 1025, g_m_s2 = 9.81;
+  double lpp_m = 0, breadth_m = 0;
+  Fluid fluid;
   /// results[(beta_deg, heading_deg, speed)] -> per wave, as solved
   std::map<std::tuple<double, double, double>, std::vector<ConditionResult>> results;
   bool body_plan = false;  ///< offsets/body_plan.svg exists

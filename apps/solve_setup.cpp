@@ -7,7 +7,7 @@ namespace driftstrip::app {
 
 MassProperties case_mass_properties(const SolveCase& c, double volume, const Eigen::Vector3d& cob) {
   MassProperties mh;
-  mh.mass_kg = c.mass_kg.value_or(c.rho_kg_m3 * volume);
+  mh.mass_kg = c.mass_kg.value_or(c.fluid.rho_kg_m3 * volume);
   mh.cog_m = Eigen::Vector3d(c.lcg_m.value_or(cob.x()), 0.0, c.kg_m - c.draft_m);  // z_G from the waterline
   const Eigen::Vector3d& k = c.radius_of_gyration_m;
   mh.inertia_about_cog_kg_m2 = mh.mass_kg * k.cwiseProduct(k).asDiagonal().toDenseMatrix();
@@ -39,7 +39,7 @@ SeakeepingProblem make_problem(const TriangleMesh& mesh, double zw, double drift
   HydrostaticsOptions ho;
   ho.rho_kg_m3 = opt.rho_kg_m3;
   p.hydro_travel = hydrostatic_data(compute_hydrostatics(rotate_about_z(mesh, -beta), zw, ho), opt.rho_kg_m3, opt.g_m_s2);
-  p.roll_critical_fraction = opt.roll_critical_fraction;
+  p.roll_damping = opt.roll_damping;
   p.lpp_m = opt.lpp_m;
   return p;
 }
@@ -91,7 +91,7 @@ SeakeepingProblem make_problem(const OffsetTable& table, const MassProperties& m
   p.bem.remove_irregular_frequencies = opt.irregular_frequency_removal;
   p.mass_travel = rotate_mass_about_z(mass_hull, -beta);
   p.hydro_travel = hydrostatics_from_stations(raw_stations(table), opt.rho_kg_m3, opt.g_m_s2);
-  p.roll_critical_fraction = opt.roll_critical_fraction;
+  p.roll_damping = opt.roll_damping;
   p.lpp_m = opt.lpp_m;
   return p;
 }

@@ -22,7 +22,7 @@ struct ProblemOptions {
   StationSpacing spacing = StationSpacing::Uniform;
   double rho_kg_m3 = 1025, g_m_s2 = 9.81;
   bool irregular_frequency_removal = true;
-  double roll_critical_fraction = 0.05;
+  std::shared_ptr<const RollDampingModel> roll_damping = std::make_shared<FractionOfCriticalRollDamping>(0.05);
   double lpp_m = 0;
   std::string source;
 };

@@ -24,7 +24,7 @@ std::string complex_columns(std::complex<double> v) {
 }  // namespace
 
 void write_wamit(const std::filesystem::path& dir, const std::string& root, const WamitSet& s) {
-  const double rho = s.rho_kg_m3, rg = s.rho_kg_m3 * s.g_m_s2;
+  const double rho = s.fluid.rho_kg_m3, rg = s.fluid.rho_kg_m3 * s.fluid.g_m_s2;
   // .1: A_ij / rho and B_ij / (rho omega) with L = 1 (WAMIT manual 4.1), I the force, J the motion;
   // keyed by the encounter period, the frequency the coefficients belong to (at zero speed the wave period).
   std::map<double, const ConditionResult*> by_omega_e;  // one per encounter frequency

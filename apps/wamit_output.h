@@ -13,7 +13,7 @@ namespace driftstrip::app {
 
 /// One drift angle and one speed: the file set ROOT.1, .3, .4, .hst, .frc.
 struct WamitSet {
-  double rho_kg_m3 = 1025, g_m_s2 = 9.81;
+  Fluid fluid;
   MassProperties mass;  ///< travel axes, about (0, 0, waterline)
   Matrix5d restoring;   ///< hydrostatic and gravitational restoring, travel axes (sway..yaw)
   std::vector<const ConditionResult*> waves;  ///< every solved wave of this drift angle and speed

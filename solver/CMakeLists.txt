@@ -9,6 +9,7 @@ add_library(solver STATIC
   strip.cpp
   station_hydrostatics.cpp
   motions.cpp
+  roll_damping.cpp
   seakeeping.cpp
 )
 target_include_directories(solver PUBLIC ${PROJECT_SOURCE_DIR})

@@ -22,6 +22,8 @@
 #include <cmath>
 #include <complex>
 
+#include "solver/waves.h"
+
 namespace driftstrip {
 
 /// The five rigid-body modes of strip theory (surge is not modelled).

@@ -107,20 +107,15 @@ Vector5cd MotionResponse::rao() const {
 }
 
 MotionResponse solve_motions(const Matrix5d& mass, const Matrix5d& added_mass, const Matrix5d& damping, const Matrix5d& restoring,
-                             const Vector5cd& force, const WaveCondition& wave, const MotionOptions& opt) {
+                             const Vector5cd& force, const WaveCondition& wave) {
   const double w = wave.omega_e_rad_s;
-  const int r = index(Mode::Roll);
-  Matrix5d b = damping;
-  const double b44 = additional_roll_damping(opt.roll_damping_fraction, restoring(r, r), mass(r, r), added_mass(r, r));
-  b(r, r) += b44;
   const Matrix5cd s =
-      (-w * w) * (mass + added_mass).cast<Complex>() + Complex(0.0, w) * b.cast<Complex>() + restoring.cast<Complex>();
+      (-w * w) * (mass + added_mass).cast<Complex>() + Complex(0.0, w) * damping.cast<Complex>() + restoring.cast<Complex>();
   const Eigen::FullPivLU<Matrix5cd> lu(s);
   if (!lu.isInvertible()) throw std::runtime_error("solve_motions: singular equations of motion");
   MotionResponse out;
   out.wave = wave;
   out.xi = lu.solve(force);
-  out.added_roll_damping = b44;
   return out;
 }
 

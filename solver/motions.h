@@ -23,9 +23,7 @@ struct MassProperties {
 };
 
 /// Waterplane and displaced-volume data at the calm waterline z = 0 (hull axes).
-struct HydrostaticData {
-  double rho_kg_m3 = 1025.0;
-  double g_m_s2 = 9.81;
+struct HydrostaticData : Fluid {  // the density and gravity it was integrated with
   double waterplane_area_m2 = 0;  ///< A_w
   double int_x_dA_m3 = 0;         ///< Int_wp x dA
   double int_y_dA_m3 = 0;         ///< Int_wp y dA
@@ -74,7 +72,6 @@ struct MotionResponse {
   /// xi_j per unit wave amplitude: translations in m per m, rotations in rad per m
   /// (complex amplitude of Re(xi e^{+i omega_e t}), phase lead on the crest at the origin).
   Vector5cd xi = Vector5cd::Zero();
-  double added_roll_damping = 0;  ///< B44_add that was used
 
   /// Motion of one mode per unit wave amplitude. @param[in] m mode
   Complex operator[](Mode m) const { return xi(index(m)); }
@@ -82,23 +79,17 @@ struct MotionResponse {
   Vector5cd rao() const;
 };
 
-/// Options of solve_motions.
-struct MotionOptions {
-  double roll_damping_fraction = 0.0;  ///< zeta of additional_roll_damping (0: none)
-};
-
 /// Solve [-omega_e^2 (M + A) + i omega_e B + C] xi = F (time factor e^{+i omega_e t}) with Eigen's
 /// complex LU (full pivoting, so a singular system is reported instead of returning garbage).
 /// @param[in] mass rigid-body mass matrix about the origin
 /// @param[in] added_mass A at omega_e
-/// @param[in] damping B at omega_e (without the additional roll damping)
+/// @param[in] damping B at omega_e, the additional (viscous) roll damping included (roll_damping.h)
 /// @param[in] restoring C
 /// @param[in] force exciting force per unit wave amplitude
 /// @param[in] wave wave condition (omega_e is used in the equation, k for the RAO)
-/// @param[in] opt options
 /// @throws std::runtime_error when the system matrix is singular
 MotionResponse solve_motions(const Matrix5d& mass, const Matrix5d& added_mass, const Matrix5d& damping, const Matrix5d& restoring,
-                             const Vector5cd& force, const WaveCondition& wave, const MotionOptions& opt = {});
+                             const Vector5cd& force, const WaveCondition& wave);
 
 /// Complex translation (surge, sway, heave) of the hull point r: xi_t + xi_r x r, with the surge
 /// DOF itself taken as zero (not modelled); its x component is the surge induced by the rotations.

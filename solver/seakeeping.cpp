@@ -202,7 +202,7 @@ void SeakeepingSolver::interpolate(double w, std::vector<RadiationSolution>& out
     // (the same sums, in the same order, as accumulating them from zero).
     RadiationSolution& r = out[k];
     r.omega_rad_s = w;
-    r.wave_number_1_m = w * w / p_.bem.g_m_s2;
+    r.wave_number_1_m = wave_number(w, p_.bem);
     r.panels = g0.panels;
     r.normal_velocity = g0.normal_velocity;
     r.interior_points = g0.interior_points;
@@ -271,23 +271,31 @@ ConditionResult SeakeepingSolver::solve(double speed, double heading_deg, double
   const StripCondition strip = strip_condition(*strip_hull_, sections, solved_wave, so);
   const StripCoefficients& coef = strip.coefficients;
   const WaveExcitation& exc = strip.excitation;
-  // The added (viscous) roll damping acts on the ship's own roll, about its x axis: it is a
-  // fraction of critical of the hull-frame roll, B44 = 2 zeta sqrt(C44 (M44 + A44)), and enters the
-  // travel-frame equations as the rotated tensor (roll-roll cos^2, roll-pitch, pitch-pitch sin^2).
-  // Applied to the travel-frame roll diagonal instead, it would be taken from a "roll" stiffened by
-  // sin^2(beta) of the pitch restoring and would overdamp the roll of a drifting ship.
+  // The added (viscous) roll damping acts on the ship's own roll, about its x axis: the model gives the
+  // hull-frame B44 (e.g. a fraction of critical of the hull-frame roll, B44 = 2 zeta sqrt(C44 (M44 + A44))),
+  // and it enters the travel-frame equations as the rotated tensor (roll-roll cos^2, roll-pitch,
+  // pitch-pitch sin^2). Applied to the travel-frame roll diagonal instead, it would be taken from a "roll"
+  // stiffened by sin^2(beta) of the pitch restoring and would overdamp the roll of a drifting ship.
   const double beta = p_.table.drift_deg * M_PI / 180.0;
   const Matrix5d m_h = travel_to_hull_matrix(mass_, beta), c_h = travel_to_hull_matrix(restoring_, beta);
   const Matrix5d a_h = travel_to_hull_matrix(coef.added_mass, beta);
   const int roll = index(Mode::Roll);
   Matrix5d b_add_h = Matrix5d::Zero();
-  if (p_.roll_critical_fraction > 0) {
-    if (!(c_h(roll, roll) > 0)) throw std::runtime_error("roll damping: the roll restoring C44 is not positive (GM <= 0)");
-    b_add_h(roll, roll) = additional_roll_damping(p_.roll_critical_fraction, c_h(roll, roll), m_h(roll, roll), a_h(roll, roll));
+  if (p_.roll_damping) {
+    RollDampingContext ctx;
+    ctx.omega_e_rad_s = solved_wave.omega_e_rad_s;
+    ctx.speed_m_s = speed;
+    ctx.drift_rad = beta;
+    ctx.c44_n_m = c_h(roll, roll);
+    ctx.m44_kg_m2 = m_h(roll, roll);
+    ctx.a44_kg_m2 = a_h(roll, roll);
+    ctx.b44_potential_n_m_s = travel_to_hull_matrix(coef.damping, beta)(roll, roll);
+    ctx.stations = &stations_;
+    b_add_h(roll, roll) = p_.roll_damping->b44(ctx);
   }
   const Matrix5d b_add = travel_to_hull_matrix(b_add_h, -beta);  // hull -> travel: T B T^T
   const MotionResponse resp =
-      solve_motions(mass_, coef.added_mass, coef.damping + b_add, restoring_, exc.total, solved_wave, MotionOptions{});
+      solve_motions(mass_, coef.added_mass, coef.damping + b_add, restoring_, exc.total, solved_wave);
   r.added_mass = coef.added_mass;
   r.damping = coef.damping;
   r.added_roll_damping = b_add_h(roll, roll);

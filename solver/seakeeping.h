@@ -15,6 +15,7 @@
 #include "geometry/offset_table.h"
 #include "solver/modes.h"
 #include "solver/motions.h"
+#include "solver/roll_damping.h"
 #include "solver/strip.h"
 
 namespace driftstrip {
@@ -26,7 +27,8 @@ struct SeakeepingProblem {
   BemOptions bem;                ///< density, gravity, irregular-frequency removal
   MassProperties mass_travel;    ///< about the origin, travel axes
   HydrostaticData hydro_travel;  ///< waterplane and volume, travel axes
-  double roll_critical_fraction = 0.05;
+  /// The additional (viscous) roll damping (roll_damping.h); null: none.
+  std::shared_ptr<const RollDampingModel> roll_damping = std::make_shared<FractionOfCriticalRollDamping>(0.05);
   double lpp_m = 0;  ///< for lambda/L
   bool transom_terms = true;
   /// Section solutions on a grid of this many encounter frequencies (graded towards the low ones),

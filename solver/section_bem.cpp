@@ -318,7 +318,7 @@ InternalSolution SectionSolver::Impl::solve(double omega, const std::vector<int>
     if (dir != 1 && dir != -1) throw std::invalid_argument("section_bem: direction must be +1 or -1");
   }
   InternalSolution sol;
-  sol.K = omega * omega / opt.g_m_s2;
+  sol.K = wave_number(omega, opt);
   const double K = sol.K;
   sol.disc = &disc;
   sol.directions = directions;

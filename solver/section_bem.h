@@ -17,6 +17,7 @@
 #pragma once
 
 #include "solver/kernel_isa.h"
+#include "solver/waves.h"
 
 #include <Eigen/Core>
 
@@ -42,9 +43,7 @@ struct SectionGeometry {
   std::vector<SectionContour> pieces;
 };
 
-struct BemOptions {
-  double rho_kg_m3 = 1025.0;
-  double g_m_s2 = 9.81;
+struct BemOptions : Fluid {
   Eigen::Vector2d roll_axis_m{0.0, 0.0};  ///< (y, z) of the roll axis
   bool remove_irregular_frequencies = true;
   /// Interior waterline points PER PIECE; -1: automatic, M = clamp(round(4 K B / pi), 4, 20) with B the

@@ -411,7 +411,7 @@ std::vector<RadiationSolution> solve_stations(const std::vector<StripStation>& s
     if (geometry_is_empty(st.geometry)) {
       RadiationSolution z{};
       z.omega_rad_s = omega_e_rad_s;
-      z.wave_number_1_m = omega_e_rad_s * omega_e_rad_s / opt.g_m_s2;
+      z.wave_number_1_m = wave_number(omega_e_rad_s, opt);
       z.potential.resize(0, 3);
       z.normal_velocity.resize(0, 3);
       z.added_mass.setZero();

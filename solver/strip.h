@@ -36,9 +36,7 @@ struct StripStation {
 };
 
 /// Options of the strip summation.
-struct StripOptions {
-  double rho_kg_m3 = 1025.0;  ///< water density; must equal the one the section solutions used
-  double g_m_s2 = 9.81;       ///< gravity; must equal the one the section solutions used
+struct StripOptions : Fluid {  // density and gravity: those the section solutions used
   /// Add STF's transom (aft-end) terms when the aftmost station has a nonzero section.
   bool transom_terms = true;
   /// Use the symmetric part (a + a^T)/2, (b + b^T)/2 of each 2D section's 3x3 matrices. 2D

@@ -38,7 +38,7 @@ std::pair<double, double> wigley_head_seas(const std::string& mesh_file, double 
     app::ProblemOptions po;
     po.lpp_m = L;
     po.rho_kg_m3 = 1000;
-    po.roll_critical_fraction = 0;  // head seas: roll is not excited on a symmetric hull
+    po.roll_damping = nullptr;  // head seas: roll is not excited on a symmetric hull
     po.stations = 24;
     po.panels = 40;
     s = std::make_unique<SeakeepingSolver>(app::make_problem(mesh, T, 0.0, m, po));

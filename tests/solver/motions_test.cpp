@@ -211,13 +211,13 @@ TEST(EquationsOfMotion, RollNaturalPeriodClosedForm) {
   const double t_closed = 2 * M_PI * std::sqrt((mp.mass_kg * kxx * kxx + a44) / (rho * g * vol * gm));
   Vector5cd f = Vector5cd::Zero();
   f(2) = 1.0;
-  MotionOptions opt;
-  opt.roll_damping_fraction = 1e-4;
+  Matrix5d bb = Matrix5d::Zero();
+  bb(2, 2) = additional_roll_damping(1e-4, cc(2, 2), mm(2, 2), a44);
   auto roll_amp = [&](double w) {
     WaveCondition wc;
     wc.omega_e_rad_s = w;
     wc.wave_number_1_m = 1;
-    return std::abs(solve_motions(mm, aa, Matrix5d::Zero(), cc, f, wc, opt).xi(2));
+    return std::abs(solve_motions(mm, aa, bb, cc, f, wc).xi(2));
   };
   // golden-section search for the peak around the closed-form frequency
   double lo = 0.8 * 2 * M_PI / t_closed, hi = 1.2 * 2 * M_PI / t_closed;

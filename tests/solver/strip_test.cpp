@@ -3,6 +3,7 @@
 /// Strip summation (STF 1970) and motions: bookkeeping tests with fake section data, physics
 /// tests with the real 2D section BEM (/tmp/bem_proto).
 #include "solver/motions.h"
+#include "solver/roll_damping.h"
 #include "solver/station_hydrostatics.h"
 #include "solver/strip.h"
 #include "tests/solver/hull_fixtures.h"
@@ -312,7 +313,8 @@ struct Solved {
   MotionResponse resp;
 };
 
-Solved solve_case(const HullCase& c, double omega, double speed, double chi, const MotionOptions& mopt = {},
+/// @param[in] roll_fraction additional roll damping as a fraction of critical (FractionOfCriticalRollDamping)
+Solved solve_case(const HullCase& c, double omega, double speed, double chi, double roll_fraction = 0.0,
                   const StripOptions* sopt_in = nullptr) {
   const WaveCondition w = make_wave_condition(omega, speed, chi, 9.81);
   const auto sections = solve_stations(c.stations, w.omega_e_rad_s, bem_options(c.rho));
@@ -320,8 +322,15 @@ Solved solve_case(const HullCase& c, double omega, double speed, double chi, con
   Solved s;
   s.coef = strip_coefficients(c.stations, sections, speed, sopt);
   s.exc = strip_excitation(c.stations, sections, w, sopt);
-  s.resp = solve_motions(rigid_body_mass_matrix(c.mass), s.coef.added_mass, s.coef.damping,
-                         hydrostatic_restoring(c.hydro, c.mass), s.exc.total, w, mopt);
+  const Matrix5d m = rigid_body_mass_matrix(c.mass), k = hydrostatic_restoring(c.hydro, c.mass);
+  Matrix5d b = s.coef.damping;
+  const int r = index(Mode::Roll);
+  RollDampingContext ctx;
+  ctx.c44_n_m = k(r, r);
+  ctx.m44_kg_m2 = m(r, r);
+  ctx.a44_kg_m2 = s.coef.added_mass(r, r);
+  b(r, r) += FractionOfCriticalRollDamping(roll_fraction).b44(ctx);
+  s.resp = solve_motions(m, s.coef.added_mass, b, k, s.exc.total, w);
   return s;
 }
 
@@ -726,9 +735,7 @@ TEST(StripPhysics, RollNaturalPeriodOfWigley) {
   // (w^2 = C44 / (M44 + A44 - (M24 + A24)^2 / (M22 + A22))). The closed form with A44 referred to
   // G lies between them too; the numbers are reported (NOTES.md).
   const HullCase c = wigley_long_wave_case();
-  MotionOptions mo;
-  mo.roll_damping_fraction = 0.02;
-  auto roll_rao = [&](double w) { return std::abs(solve_case(c, w, 0.0, 90 * kDeg, mo).resp.rao()(index(Mode::Roll))); };
+  auto roll_rao = [&](double w) { return std::abs(solve_case(c, w, 0.0, 90 * kDeg, 0.02).resp.rao()(index(Mode::Roll))); };
   double lo = 4.0, hi = 9.0;
   const double gr = (std::sqrt(5.0) - 1) / 2;
   double m1 = hi - gr * (hi - lo), m2 = lo + gr * (hi - lo), f1 = roll_rao(m1), f2 = roll_rao(m2);
@@ -748,7 +755,7 @@ TEST(StripPhysics, RollNaturalPeriodOfWigley) {
     }
   }
   const double w_peak = 0.5 * (lo + hi);
-  const Solved s = solve_case(c, w_peak, 0.0, 90 * kDeg, mo);
+  const Solved s = solve_case(c, w_peak, 0.0, 90 * kDeg, 0.02);
   const Matrix5d mm = rigid_body_mass_matrix(c.mass), cc = hydrostatic_restoring(c.hydro, c.mass);
   const Matrix5d& a = s.coef.added_mass;
   const int sw = index(Mode::Sway), rl = index(Mode::Roll);
