@@ -44,6 +44,7 @@ endif()
 #   apps/driftstrip links all of them.
 add_subdirectory(geometry)
 add_subdirectory(solver)
+add_subdirectory(solver/pipeline)
 add_subdirectory(apps)
 
 if(DRIFTSTRIP_BUILD_TESTS)

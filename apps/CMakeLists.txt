@@ -13,12 +13,14 @@ add_library(driftstrip_app STATIC
   cmd_section.cpp
   cmd_solve.cpp
   solve_report.cpp
+  solve_outputs.cpp
+  output_folder.cpp
   pdstrip_input.cpp
   wamit_output.cpp
   solve_setup.cpp
 )
 target_include_directories(driftstrip_app PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(driftstrip_app PUBLIC driftstrip_case solver geometry_core geometry_io geometry_cgal Threads::Threads
+target_link_libraries(driftstrip_app PUBLIC driftstrip_case seakeeping_pipeline solver geometry_core geometry_io geometry_cgal Threads::Threads
   CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 
 add_executable(driftstrip driftstrip.cpp)

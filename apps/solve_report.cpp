@@ -65,8 +65,10 @@ int write_solve_report(const SolveReport& r, const std::filesystem::path& dir) {
   // lambda/L <-> wave period T = sqrt(2 pi lambda / g) in deep water
   TopAxis period{"wave period T (s)", [g, L](double q) { return std::sqrt(2 * M_PI * q * L / g); },
                  [g, L](double t) { return g * t * t / (2 * M_PI * L); }};
-  for (double speed : r.speed_m_s)
-    for (double chi : r.heading_deg) {
+  const SeakeepingResults& res = *r.results;
+  for (std::size_t si = 0; si < res.speed_m_s.size(); ++si)
+    for (std::size_t hi = 0; hi < res.heading_deg.size(); ++hi) {
+      const double speed = res.speed_m_s[si], chi = res.heading_deg[hi];
       const double fr = speed / std::sqrt(g * L);
       body += fmt::format("<h2 id='h{:g}_fn{:.3f}'>Heading {:g}&deg;, Fn {:.3f} (U = {:.3g} m/s)</h2>\n", chi, fr, chi, fr, speed);
       for (const KindInfo& k : kKinds) {
@@ -95,12 +97,11 @@ int write_solve_report(const SolveReport& r, const std::filesystem::path& dir) {
             } else {
               plot.y_label = fmt::format("|F_{}| / ({})", kModes[j], force_scale_label(j));
             }
-            for (double beta : r.drift_deg) {
+            for (std::size_t d = 0; d < res.drift_deg.size(); ++d) {
               PlotSeries s;
-              s.label = fmt::format("beta = {:g} deg", beta);
-              const auto it = r.results.find({beta, chi, speed});
-              if (it == r.results.end()) continue;
-              for (const auto& c : it->second) {
+              s.label = fmt::format("beta = {:g} deg", res.drift_deg[d]);
+              for (std::size_t w = 0; w < res.omega_rad_s.size(); ++w) {
+                const ConditionResult& c = res.at(d, si, hi, w);
                 if (!c.solved) continue;
                 const Vector5cd& v = motion ? (travel ? c.motion_travel : c.motion_hull) : (travel ? c.force_travel : c.force_hull);
                 const std::array<double, 5> amp = nondimensional(r, v, motion, c.wave_number_1_m);
@@ -123,8 +124,8 @@ int write_solve_report(const SolveReport& r, const std::filesystem::path& dir) {
       }
     }
   std::string nav;
-  for (double speed : r.speed_m_s)
-    for (double chi : r.heading_deg) {
+  for (double speed : res.speed_m_s)
+    for (double chi : res.heading_deg) {
       const double fr = speed / std::sqrt(g * L);
       nav += fmt::format("<a href='#h{:g}_fn{:.3f}'>heading {:g}&deg;, Fn {:.3f}</a> ", chi, fr, chi, fr);
     }

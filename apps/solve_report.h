@@ -9,18 +9,16 @@
 #include <tuple>
 #include <vector>
 
-#include "solver/seakeeping.h"
+#include "solver/pipeline/results.h"
 
 namespace driftstrip::app {
 
 /// What the plots need of a solve.
 struct SolveReport {
-  std::string case_name;                 ///< shown in the page title
-  std::vector<double> drift_deg, heading_deg, speed_m_s;
+  std::string case_name;  ///< shown in the page title
   double lpp_m = 0, breadth_m = 0;
   Fluid fluid;
-  /// results[(beta_deg, heading_deg, speed)] -> per wave, as solved
-  std::map<std::tuple<double, double, double>, std::vector<ConditionResult>> results;
+  const SeakeepingResults* results = nullptr;
   bool body_plan = false;  ///< offsets/body_plan.svg exists
 };
 

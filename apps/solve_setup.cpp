@@ -1,99 +1,116 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "apps/solve_setup.h"
 
+#include <fmt/core.h>
+
 #include <cmath>
 
+#include "apps/cli_common.h"
+#include "geometry/atomic_file.h"
+
 namespace driftstrip::app {
-
-MassProperties case_mass_properties(const SolveCase& c, double volume, const Eigen::Vector3d& cob) {
-  MassProperties mh;
-  mh.mass_kg = c.mass_kg.value_or(c.fluid.rho_kg_m3 * volume);
-  mh.cog_m = Eigen::Vector3d(c.lcg_m.value_or(cob.x()), 0.0, c.kg_m - c.draft_m);  // z_G from the waterline
-  const Eigen::Vector3d& k = c.radius_of_gyration_m;
-  mh.inertia_about_cog_kg_m2 = mh.mass_kg * k.cwiseProduct(k).asDiagonal().toDenseMatrix();
-  // I_ij = Int (|r|^2 delta_ij - r_i r_j) dm: the off-diagonal entries are minus the products
-  mh.inertia_about_cog_kg_m2(0, 1) = mh.inertia_about_cog_kg_m2(1, 0) = -c.products_of_inertia_kg_m2.x();
-  mh.inertia_about_cog_kg_m2(0, 2) = mh.inertia_about_cog_kg_m2(2, 0) = -c.products_of_inertia_kg_m2.y();
-  mh.inertia_about_cog_kg_m2(1, 2) = mh.inertia_about_cog_kg_m2(2, 1) = -c.products_of_inertia_kg_m2.z();
-  return mh;
-}
-
-SeakeepingProblem make_problem(const TriangleMesh& mesh, double zw, double drift_deg, const MassProperties& mass_hull,
-                               const ProblemOptions& opt) {
-  const double beta = drift_deg * M_PI / 180.0;
-  SlicingOptions so;
-  so.drift_deg = drift_deg;
-  so.waterline_z_m = zw;
-  so.stations = opt.stations;
-  so.spacing = opt.spacing;
-  so.source = opt.source;
-  SeakeepingProblem p;
-  p.table = slice_hull(mesh, so);
-  p.panels = opt.panels;
-  p.bem.rho_kg_m3 = opt.rho_kg_m3;
-  p.bem.g_m_s2 = opt.g_m_s2;
-  p.bem.remove_irregular_frequencies = opt.irregular_frequency_removal;
-  p.mass_travel = rotate_mass_about_z(mass_hull, -beta);
-  // Hydrostatics of the hull turned into the travel frame; that this equals the rotated tensors
-  // is tested (tests/solver/seakeeping_test.cpp).
-  HydrostaticsOptions ho;
-  ho.rho_kg_m3 = opt.rho_kg_m3;
-  p.hydro_travel = hydrostatic_data(compute_hydrostatics(rotate_about_z(mesh, -beta), zw, ho), opt.rho_kg_m3, opt.g_m_s2);
-  p.roll_damping = opt.roll_damping;
-  p.lpp_m = opt.lpp_m;
-  return p;
-}
-
-HydrostaticData rotate_hydrostatic_data(const HydrostaticData& h, double psi) {
-  const Eigen::Matrix2d r = Eigen::Rotation2Dd(psi).toRotationMatrix();
-  HydrostaticData o = h;
-  const Eigen::Vector2d m1 = r * Eigen::Vector2d(h.int_x_dA_m3, h.int_y_dA_m3);
-  Eigen::Matrix2d m2;
-  m2 << h.int_x2_dA_m4, h.int_xy_dA_m4, h.int_xy_dA_m4, h.int_y2_dA_m4;
-  m2 = r * m2 * r.transpose();
-  o.int_x_dA_m3 = m1.x();
-  o.int_y_dA_m3 = m1.y();
-  o.int_x2_dA_m4 = m2(0, 0);
-  o.int_xy_dA_m4 = m2(0, 1);
-  o.int_y2_dA_m4 = m2(1, 1);
-  const Eigen::Vector2d b = r * h.centre_of_buoyancy_m.head<2>();
-  o.centre_of_buoyancy_m.head<2>() = b;
-  return o;
-}
-
 namespace {
-std::vector<StripStation> raw_stations(const OffsetTable& t) {
-  std::vector<StripStation> out;
-  for (const auto& s : t.stations) {
-    StripStation st;
-    st.x_m = s.x_m;
-    st.weight_m = s.dx_m;
-    for (const auto& p : s.pieces)
-      if (!p.submerged) st.geometry.pieces.push_back(SectionContour{p.points});
-    out.push_back(std::move(st));
-  }
-  return out;
-}
+std::string g17(double v) { return fmt::format("{:.10g}", v); }
 }  // namespace
 
-HydrostaticData table_hydrostatics_hull(const OffsetTable& t, double rho, double g) {
-  const HydrostaticData travel = hydrostatics_from_stations(raw_stations(t), rho, g);
-  return rotate_hydrostatic_data(travel, t.drift_deg * M_PI / 180.0);
+MassProperties case_mass_properties(const SolveCase& c, double volume, const Eigen::Vector3d& cob) {
+  return mass_from_gyradii(c.mass_kg.value_or(c.fluid.rho_kg_m3 * volume),
+                           Eigen::Vector3d(c.lcg_m.value_or(cob.x()), 0.0, c.kg_m - c.draft_m),  // z_G from the waterline
+                           c.radius_of_gyration_m, c.products_of_inertia_kg_m2);
 }
 
-SeakeepingProblem make_problem(const OffsetTable& table, const MassProperties& mass_hull, const ProblemOptions& opt) {
-  const double beta = table.drift_deg * M_PI / 180.0;
-  SeakeepingProblem p;
-  p.table = table;
-  p.panels = opt.panels;
-  p.bem.rho_kg_m3 = opt.rho_kg_m3;
-  p.bem.g_m_s2 = opt.g_m_s2;
-  p.bem.remove_irregular_frequencies = opt.irregular_frequency_removal;
-  p.mass_travel = rotate_mass_about_z(mass_hull, -beta);
-  p.hydro_travel = hydrostatics_from_stations(raw_stations(table), opt.rho_kg_m3, opt.g_m_s2);
-  p.roll_damping = opt.roll_damping;
-  p.lpp_m = opt.lpp_m;
-  return p;
+std::vector<double> case_speeds(const SolveCase& c) {
+  std::vector<double> speeds;
+  for (double f : c.froude) speeds.push_back(f * std::sqrt(c.fluid.g_m_s2 * c.lpp_m));
+  for (double kn : c.speed_kn) speeds.push_back(kn * 1852.0 / 3600.0);
+  return speeds;
+}
+
+std::vector<double> case_frequencies(const SolveCase& c) {
+  std::vector<double> omegas = c.omega_rad_s;
+  for (double r : c.wavelength_over_lpp) omegas.push_back(wave_frequency_of_length(r * c.lpp_m, c.fluid));
+  return omegas;
+}
+
+PreparedCase prepare_case(const SolveCase& c, int threads) {
+  PreparedCase pc;
+  SeakeepingCase& sc = pc.sc;
+  sc.drift_deg = c.drift_deg;
+  if (!c.offsets_path.empty()) {
+    sc.table = parse_offset_table(read_file(c.offsets_path), c.offsets_path);
+    const OffsetTable& t = *sc.table;
+    if (c.drift_deg.size() != 1 || c.drift_deg[0] != t.drift_deg) {
+      if (!(c.drift_deg.size() == 1 && c.drift_deg[0] == 0.0))  // 0 is the default: take the table's
+        throw InputError(c.case_path + ": [conditions] drift_deg: the offset table " + c.offsets_path + " is cut at " +
+                         g17(t.drift_deg) + " deg; give drift_deg = [" + g17(t.drift_deg) + "] or a mesh");
+    }
+    sc.drift_deg = {t.drift_deg};
+    if (std::abs(t.draft_m - c.draft_m) > 1e-6 * c.draft_m)
+      throw InputError(c.case_path + ": [hull] draft_m = " + g17(c.draft_m) + " m, but the offset table is cut at " + g17(t.draft_m) +
+                       " m");
+    sc.hydro_hull = table_hydrostatics_hull(t, c.fluid);
+    for (const auto& st : t.stations) {
+      const auto hb = half_breadths(st, 0.0);
+      if (!std::isnan(hb[0])) pc.breadth_m = std::max(pc.breadth_m, hb[0] + hb[1]);
+    }
+    sc.source = c.offsets_path;
+  } else {
+    FrameArgs fa;
+    fa.units = c.units;
+    fa.up = c.up;
+    fa.translate = fmt::format("{:.17g},{:.17g},{:.17g}", c.translate_m.x(), c.translate_m.y(), c.translate_m.z());
+    fa.accept_defects = c.accept_defects;
+    sc.waterline_z_m = c.draft_m;  // the draft is measured from the baseline z = 0: it is the waterline z
+    sc.mesh = load_hull(c.mesh_path, fa, sc.waterline_z_m);
+    HydrostaticsOptions hopt;
+    hopt.rho_kg_m3 = c.fluid.rho_kg_m3;
+    hopt.lpp_m = c.lpp_m;
+    try {
+      pc.mesh_hydrostatics = compute_hydrostatics(*sc.mesh, sc.waterline_z_m, hopt);
+    } catch (const InputError& e) {
+      throw InputError(c.where("hull", c.key_lines.count("hull.waterline_z_m") ? "waterline_z_m" : "draft_m") + ": " + e.what() +
+                       " (mesh " + c.mesh_path + ")");
+    }
+    warn_design_frame(c.mesh_path, *sc.mesh, *pc.mesh_hydrostatics, true);
+    sc.hydro_hull = hydrostatic_data(*pc.mesh_hydrostatics, c.fluid.rho_kg_m3, c.fluid.g_m_s2);
+    pc.breadth_m = pc.mesh_hydrostatics->waterline_breadth_m;
+    sc.source = c.mesh_path;
+  }
+  const HydrostaticData& hd = sc.hydro_hull;
+  const double volume = hd.volume_m3;
+  const Eigen::Vector3d cob = hd.centre_of_buoyancy_m;  // hull frame, z from the waterline
+  const double z_g = c.kg_m - c.draft_m;                // centre of gravity from the waterline
+  pc.gm_m = transverse_metacentric_height(hd, z_g);
+  if (!(pc.gm_m > 0))
+    throw UnusableInputError(c.where("mass", "kg_m") + " = " + g17(c.kg_m) + " m is at or above the transverse metacentre (KM = " +
+                             g17(pc.gm_m + c.kg_m) + " m above the baseline): the ship is unstable (GM = " + g17(pc.gm_m) + " m)");
+  sc.mass_hull = case_mass_properties(c, volume, cob);
+  if (c.mass_kg) {
+    // with a mass other than rho V the roll restoring is rho g (int y^2 dA + V z_B) - m g z_G
+    const double c44 = hydrostatic_restoring(hd, sc.mass_hull)(2, 2);
+    if (!(c44 > 0))
+      throw UnusableInputError(c.where("mass", "mass_kg") + " = " + g17(*c.mass_kg) + " kg with kg_m = " + g17(c.kg_m) +
+                               " m leaves no roll restoring (C44 = " + g17(c44) + " N m): the ship is unstable");
+    if (std::abs(*c.mass_kg / (c.fluid.rho_kg_m3 * volume) - 1) > 0.01)
+      fmt::print(stderr, "warning: mass_kg differs from rho V = {:.6g} kg by more than 1 %: the ship does not float at the given draft\n",
+                 c.fluid.rho_kg_m3 * volume);
+  }
+  if (std::abs(sc.mass_hull.cog_m.x() - cob.x()) > 0.005 * c.lpp_m)
+    fmt::print(stderr,
+               "warning: LCG {:.3f} m differs from the LCB {:.3f} m: the ship would trim; the motions are linearised about even keel\n",
+               sc.mass_hull.cog_m.x(), cob.x());
+  sc.lpp_m = c.lpp_m;
+  sc.fluid = c.fluid;
+  sc.sections.stations = c.stations;
+  sc.sections.panels = c.panels;
+  sc.sections.spacing = c.spacing == "cosine" ? StationSpacing::Cosine : StationSpacing::Uniform;
+  sc.sections.irregular_frequency_removal = c.irregular_frequency_removal;
+  sc.roll_damping = std::make_shared<FractionOfCriticalRollDamping>(c.roll_critical_fraction);
+  sc.heading_deg = c.heading_deg;
+  sc.speed_m_s = case_speeds(c);
+  sc.omega_rad_s = case_frequencies(c);
+  sc.threads = threads;
+  return pc;
 }
 
 }  // namespace driftstrip::app

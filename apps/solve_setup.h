@@ -1,52 +1,38 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file solve_setup.h
-/// Assembling the solver's input for one drift angle from a hull mesh: the cut (slicing), the
-/// mass and the restoring data in the travel frame. Shared by `driftstrip solve` and the tests.
+/// From a case file to the library's SeakeepingCase: the hull loaded and checked, its hydrostatics, the
+/// mass properties and the stability checks, each failure named with the case file's key and line.
+#include <optional>
+
 #include "apps/case_file.h"
-#include "geometry/slicing.h"
-#include "solver/seakeeping.h"
-#include "solver/station_hydrostatics.h"
+#include "geometry/hydrostatics.h"
+#include "solver/pipeline/seakeeping_case.h"
 
 namespace driftstrip::app {
 
+/// A case ready for solve_case, with what the report shows of the hull.
+struct PreparedCase {
+  SeakeepingCase sc;
+  std::optional<Hydrostatics> mesh_hydrostatics;  ///< when the hull is a mesh
+  double breadth_m = 0;                           ///< waterline breadth (force scales)
+  double gm_m = 0;                                ///< transverse metacentric height
+};
+
 /// The mass properties of a case in hull axes about (0, 0, waterline): the mass (rho V unless given), the
-/// centre of gravity (LCG, default the LCB; KG above the baseline) and the inertia tensor from the radii of
-/// gyration and the products of inertia about G.
+/// centre of gravity (LCG, default the LCB; KG above the baseline), the inertia from the radii of gyration.
 /// @param[in] c case @param[in] volume_m3 displaced volume @param[in] cob_m centre of buoyancy, hull axes, z from the waterline
 MassProperties case_mass_properties(const SolveCase& c, double volume_m3, const Eigen::Vector3d& cob_m);
 
-struct ProblemOptions {
-  int stations = 24;
-  int panels = 60;
-  StationSpacing spacing = StationSpacing::Uniform;
-  double rho_kg_m3 = 1025, g_m_s2 = 9.81;
-  bool irregular_frequency_removal = true;
-  std::shared_ptr<const RollDampingModel> roll_damping = std::make_shared<FractionOfCriticalRollDamping>(0.05);
-  double lpp_m = 0;
-  std::string source;
-};
+/// Speeds (m/s) of a case's [conditions], Froude numbers on Lpp or knots.
+std::vector<double> case_speeds(const SolveCase& c);
+/// Wave frequencies (rad/s) of a case's [conditions], from lambda / Lpp or given.
+std::vector<double> case_frequencies(const SolveCase& c);
 
-/// @param[in] mesh hull in the design frame
-/// @param[in] waterline_z_m waterline in the mesh frame
-/// @param[in] drift_deg beta
-/// @param[in] mass_hull mass properties in hull axes about (0, 0, waterline)
-/// @param[in] opt stations, panels, fluid
-SeakeepingProblem make_problem(const TriangleMesh& mesh, double waterline_z_m, double drift_deg, const MassProperties& mass_hull,
-                               const ProblemOptions& opt);
-
-/// The same for a hull given by an offset table (cut at its own drift angle): the waterplane and
-/// volume come from the stations (midpoint rule, station_hydrostatics.h).
-/// @param[in] table offset table, travel frame
-/// @param[in] mass_hull mass properties in hull axes about (0, 0, waterline)
-/// @param[in] opt panels, fluid (stations and spacing are the table's)
-SeakeepingProblem make_problem(const OffsetTable& table, const MassProperties& mass_hull, const ProblemOptions& opt);
-
-/// Waterplane and volume data of an offset table in hull axes (the table's travel-frame moments
-/// turned back by its drift angle).
-HydrostaticData table_hydrostatics_hull(const OffsetTable& table, double rho_kg_m3, double g_m_s2);
-
-/// Turn waterplane and volume data by psi about z (moments as vectors and tensors).
-HydrostaticData rotate_hydrostatic_data(const HydrostaticData& h, double psi_rad);
+/// Load and check the hull, compute its hydrostatics and the mass, check the stability, and fill the
+/// SeakeepingCase (the warnings go to standard error).
+/// @param[in] c case @param[in] threads worker threads
+/// @throws InputError, UnusableInputError naming the case file, key and line
+PreparedCase prepare_case(const SolveCase& c, int threads);
 
 }  // namespace driftstrip::app

@@ -4,7 +4,7 @@ target_link_libraries(bench_geometry PRIVATE geometry_core geometry_io geometry_
 target_compile_definitions(bench_geometry PRIVATE DRIFTSTRIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(bench_solver solver_bench.cpp)
-target_link_libraries(bench_solver PRIVATE driftstrip_app benchmark::benchmark)
+target_link_libraries(bench_solver PRIVATE seakeeping_pipeline geometry_io benchmark::benchmark)
 target_compile_definitions(bench_solver PRIVATE DRIFTSTRIP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Section BEM kernels: whole solves, the geometry / wave / solve split, and cached sweeps.

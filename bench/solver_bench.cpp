@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "apps/solve_setup.h"
+#include "solver/pipeline/seakeeping_case.h"
 #include "geometry/hydrostatics.h"
 #include "geometry/mesh_io.h"
 #include "solver/section_bem.h"
@@ -43,18 +43,25 @@ void BM_SectionRadiationOnly(benchmark::State& state) {
 }
 BENCHMARK(BM_SectionRadiationOnly)->Arg(40)->Arg(80)->Unit(benchmark::kMicrosecond);
 
-struct Sr108Case {
-  TriangleMesh mesh;
-  MassProperties mass;
-  Sr108Case() {
-    mesh = load_mesh(std::string(DRIFTSTRIP_SOURCE_DIR) + "/meshes/sr108.stl").mesh;
-    const Hydrostatics h = compute_hydrostatics(mesh, 9.5);
-    mass.mass_kg = 1025 * h.volume_m3;
-    mass.cog_m = Eigen::Vector3d(h.center_of_buoyancy_m.x(), 0, 9.55 - 9.5);
-    mass.inertia_about_cog_kg_m2 =
-        mass.mass_kg * Eigen::Vector3d(8.331 * 8.331, 42.0 * 42.0, 42.0 * 42.0).asDiagonal().toDenseMatrix();
-  }
-};
+/// The SR108 case of the library pipeline (meshes/sr108.stl at T 9.5 m, VERES mass data) with `panels`.
+SeakeepingCase sr108_case(int panels) {
+  SeakeepingCase sc;
+  sc.mesh = load_mesh(std::string(DRIFTSTRIP_SOURCE_DIR) + "/meshes/sr108.stl").mesh;
+  sc.waterline_z_m = 9.5;
+  const Hydrostatics h = compute_hydrostatics(*sc.mesh, 9.5);
+  sc.hydro_hull = hydrostatic_data(h, 1025, 9.81);
+  sc.mass_hull = mass_from_gyradii(1025 * h.volume_m3, Eigen::Vector3d(h.center_of_buoyancy_m.x(), 0, 9.55 - 9.5),
+                                   Eigen::Vector3d(8.331, 42.0, 42.0), Eigen::Vector3d::Zero());
+  sc.lpp_m = 175;
+  sc.sections.panels = panels;
+  sc.roll_damping = std::make_shared<FractionOfCriticalRollDamping>(0.05);
+  return sc;
+}
+
+const SeakeepingCase& sr108(int panels) {
+  static const SeakeepingCase c40 = sr108_case(40), c60 = sr108_case(60);
+  return panels == 40 ? c40 : c60;
+}
 
 double omega_of(double r) { return std::sqrt(9.81 * 2 * M_PI / (r * 175.0)); }
 
@@ -64,15 +71,12 @@ double omega_of(double r) { return std::sqrt(9.81 * 2 * M_PI / (r * 175.0)); }
 /// 155 conditions); 3: the strip integration and equations of motion alone (stages 0 and 1 untimed).
 /// Second argument: panels per station.
 void BM_Sr108_24st_31wl_5head_1speed(benchmark::State& state) {
-  static const Sr108Case c;
-  app::ProblemOptions po;
-  po.lpp_m = 175;
-  po.panels = static_cast<int>(state.range(1));
+  const SeakeepingCase& c = sr108(static_cast<int>(state.range(1)));
   const int stage = static_cast<int>(state.range(0));
   const double U = 0.275 * std::sqrt(9.81 * 175);
   for (auto _ : state) {
     if (stage == 3) state.PauseTiming();
-    SeakeepingSolver s(app::make_problem(c.mesh, 9.5, 0.0, c.mass, po));
+    SeakeepingSolver s(make_problem(c, 0.0));
     if (stage == 0) {
       benchmark::DoNotOptimize(s.section_solves());
       continue;
@@ -97,12 +101,9 @@ BENCHMARK(BM_Sr108_24st_31wl_5head_1speed)->ArgsProduct({{0, 1, 2, 3}, {40, 60}}
 /// The strip integration and equations of motion of the issue-5 case alone (40 panels): the 155 conditions
 /// once untimed (section solves and the interpolated sections cached), then timed again.
 void BM_Sr108StripAndMotions155(benchmark::State& state) {
-  static const Sr108Case c;
-  app::ProblemOptions po;
-  po.lpp_m = 175;
-  po.panels = 40;
+  const SeakeepingCase& c = sr108(40);
   const double U = 0.275 * std::sqrt(9.81 * 175);
-  SeakeepingSolver s(app::make_problem(c.mesh, 9.5, 0.0, c.mass, po));
+  SeakeepingSolver s(make_problem(c, 0.0));
   std::vector<double> we;
   for (double chi : {180.0, 150.0, 120.0, 90.0, 60.0})
     for (int i = 0; i < 31; ++i) we.push_back(make_wave_condition(omega_of(0.3 + 0.09 * i), U, chi * M_PI / 180, 9.81).omega_e_rad_s);
@@ -121,13 +122,11 @@ BENCHMARK(BM_Sr108StripAndMotions155)->Unit(benchmark::kMillisecond);
 /// Issue "drift end to end": the whole example (3 drift angles x 2 headings x 2 speeds x 28 wave
 /// lengths) on one core, without the output files.
 void BM_Sr108DriftExample(benchmark::State& state) {
-  static const Sr108Case c;
-  app::ProblemOptions po;
-  po.lpp_m = 175;
+  const SeakeepingCase& c = sr108(60);
   for (auto _ : state) {
     long solves = 0;
     for (double beta : {0.0, 5.0, 10.0}) {
-      SeakeepingSolver s(app::make_problem(c.mesh, 9.5, beta, c.mass, po));
+      SeakeepingSolver s(make_problem(c, beta));
       std::vector<double> we;
       for (double fn : {0.15, 0.275})
         for (double chi : {180.0, 90.0})
@@ -145,6 +144,20 @@ void BM_Sr108DriftExample(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Sr108DriftExample)->Unit(benchmark::kMillisecond);
+
+/// The example of scripts/run.sh through the library pipeline as `driftstrip solve` runs it (solve_case: the
+/// cuts, the natural periods from the hull's own sections, the 3 x 2 x 2 x 48 waves into the results table),
+/// one core, without the output files.
+void BM_Sr108ExampleSolveCase(benchmark::State& state) {
+  SeakeepingCase c = sr108(60);
+  c.drift_deg = {0.0, 5.0, 10.0};
+  c.heading_deg = {180.0, 90.0};
+  c.speed_m_s = {0.15 * std::sqrt(9.81 * 175), 0.275 * std::sqrt(9.81 * 175)};
+  c.omega_rad_s.clear();
+  for (int i = 0; i < 48; ++i) c.omega_rad_s.push_back(omega_of(0.3 + (5.0 - 0.3) * i / 47));
+  for (auto _ : state) benchmark::DoNotOptimize(solve_case(c).size());
+}
+BENCHMARK(BM_Sr108ExampleSolveCase)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 BENCHMARK_MAIN();

@@ -150,7 +150,11 @@ std::vector<SectionPiece> HullSlicer::cut(double x0) const {
   return kept;
 }
 
-OffsetTable slice_hull(const TriangleMesh& mesh, const SlicingOptions& opt) {
+namespace {
+
+/// slice_hull, and with `travel_hydrostatics` the hydrostatics of the rotated hull before it is moved to the
+/// waterline.
+OffsetTable slice(const TriangleMesh& mesh, const SlicingOptions& opt, Hydrostatics* travel_hydrostatics) {
   if (!(std::abs(opt.drift_deg) < 90))
     throw InputError("the drift angle must lie strictly between -90 and 90 degrees, not " + std::to_string(opt.drift_deg) +
                      ": at 90 degrees the ship moves sideways and there is no strip to cut along the track");
@@ -164,6 +168,7 @@ OffsetTable slice_hull(const TriangleMesh& mesh, const SlicingOptions& opt) {
   // Travel frame: hull frame turned by +beta, i.e. the hull rotated by -beta (docs/conventions.md).
   const double beta = opt.drift_deg * M_PI / 180.0;
   TriangleMesh travel = rotate_about_z(mesh, -beta);
+  if (travel_hydrostatics) *travel_hydrostatics = compute_hydrostatics(travel, opt.waterline_z_m);
   for (auto& v : travel.vertices) v.z() -= opt.waterline_z_m;
 
   OffsetTable t;
@@ -217,6 +222,16 @@ OffsetTable slice_hull(const TriangleMesh& mesh, const SlicingOptions& opt) {
     t.stations.push_back(std::move(s));
   }
   return t;
+}
+
+}  // namespace
+
+OffsetTable slice_hull(const TriangleMesh& mesh, const SlicingOptions& opt) { return slice(mesh, opt, nullptr); }
+
+DriftCut cut_at_drift(const TriangleMesh& mesh, const SlicingOptions& opt) {
+  DriftCut c;
+  c.table = slice(mesh, opt, &c.travel_hydrostatics);
+  return c;
 }
 
 }  // namespace driftstrip

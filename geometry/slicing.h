@@ -4,6 +4,7 @@
 /// Cut a hull at a drift angle across its direction of travel (the Alternative Strip Method).
 /// The implementation uses CGAL's Polygon_mesh_slicer with one AABB tree per rotated hull;
 /// this header is plain C++.
+#include "geometry/hydrostatics.h"
 #include "geometry/offset_table.h"
 #include "geometry/triangle_mesh.h"
 
@@ -34,6 +35,18 @@ struct SlicingOptions {
 /// @param[in] opt drift angle, waterline, stations
 /// @throws InputError for |beta| >= 90, fewer than 2 stations, a waterline outside the hull
 OffsetTable slice_hull(const TriangleMesh& mesh, const SlicingOptions& opt);
+
+/// The cut of one drift angle and the hydrostatics of the hull turned into the travel frame, from one
+/// rotation of the mesh (the restoring of the drifting ship needs the rotated waterplane).
+struct DriftCut {
+  OffsetTable table;
+  Hydrostatics travel_hydrostatics;  ///< of the rotated hull, design-frame z (from the baseline)
+};
+
+/// slice_hull and the travel-frame hydrostatics of the same rotated hull.
+/// @param[in] mesh hull in the design frame @param[in] opt drift angle, waterline, stations
+/// @throws InputError as slice_hull
+DriftCut cut_at_drift(const TriangleMesh& mesh, const SlicingOptions& opt);
 
 /// A hull prepared for many cuts: the rotated mesh and its AABB tree are built once.
 class HullSlicer {

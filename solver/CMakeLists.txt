@@ -9,6 +9,7 @@ add_library(solver STATIC
   strip.cpp
   station_hydrostatics.cpp
   motions.cpp
+  frames.cpp
   roll_damping.cpp
   seakeeping.cpp
 )

@@ -83,14 +83,19 @@ Matrix5d hydrostatic_restoring(const HydrostaticData& h, const MassProperties& m
   return drop_surge(hydrostatic_restoring_6dof(h, m));
 }
 
-Matrix6d rotation_about_z_6dof(double beta_rad) {
-  Eigen::Matrix3d r;
-  const double c = std::cos(beta_rad), s = std::sin(beta_rad);
-  r << c, -s, 0, s, c, 0, 0, 0, 1;
-  Matrix6d t = Matrix6d::Zero();
-  t.topLeftCorner<3, 3>() = r;
-  t.bottomRightCorner<3, 3>() = r;
-  return t;
+MassProperties mass_from_gyradii(double mass, const Eigen::Vector3d& cog, const Eigen::Vector3d& k, const Eigen::Vector3d& p) {
+  MassProperties m;
+  m.mass_kg = mass;
+  m.cog_m = cog;
+  m.inertia_about_cog_kg_m2 = mass * k.cwiseProduct(k).asDiagonal().toDenseMatrix();
+  m.inertia_about_cog_kg_m2(0, 1) = m.inertia_about_cog_kg_m2(1, 0) = -p.x();
+  m.inertia_about_cog_kg_m2(0, 2) = m.inertia_about_cog_kg_m2(2, 0) = -p.y();
+  m.inertia_about_cog_kg_m2(1, 2) = m.inertia_about_cog_kg_m2(2, 1) = -p.z();
+  return m;
+}
+
+double transverse_metacentric_height(const HydrostaticData& h, double z_g) {
+  return (h.int_y2_dA_m4 - h.int_y_dA_m3 * h.int_y_dA_m3 / h.waterplane_area_m2) / h.volume_m3 + h.centre_of_buoyancy_m.z() - z_g;
 }
 
 double additional_roll_damping(double fraction_of_critical, double c44, double m44, double a44) {

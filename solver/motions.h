@@ -34,6 +34,19 @@ struct HydrostaticData : Fluid {  // the density and gravity it was integrated w
   Eigen::Vector3d centre_of_buoyancy_m = Eigen::Vector3d::Zero();  ///< (x_B, y_B, z_B)
 };
 
+/// Mass properties from the mass, the centre of gravity, the radii of gyration about G and the products of
+/// inertia Int x y dm, Int x z dm, Int y z dm about G: I = m diag(kxx^2, kyy^2, kzz^2) with the products
+/// entered with a minus sign (I_ij = Int (|r|^2 delta_ij - r_i r_j) dm).
+/// @param[in] mass_kg m @param[in] cog_m centre of gravity @param[in] radii_m (kxx, kyy, kzz)
+/// @param[in] products_kg_m2 (Ixy, Ixz, Iyz) as integrals of x y, x z, y z dm
+MassProperties mass_from_gyradii(double mass_kg, const Eigen::Vector3d& cog_m, const Eigen::Vector3d& radii_m,
+                                 const Eigen::Vector3d& products_kg_m2);
+
+/// Transverse metacentric height about the centreline, GM_T = (Int y^2 dA - (Int y dA)^2 / A) / V + z_B - z_G
+/// (e.g. Lewis 1988, PNA I, ch. 2): C44 / (rho g V) for m = rho V.
+/// @param[in] h waterplane and volume data (z from the waterline) @param[in] z_g_m centre of gravity above the waterline
+double transverse_metacentric_height(const HydrostaticData& h, double z_g_m);
+
 /// 6x6 rigid-body mass matrix about the origin (surge..yaw).
 /// @param[in] m mass properties
 Matrix6d rigid_body_mass_matrix_6dof(const MassProperties& m);
@@ -51,11 +64,6 @@ Matrix6d hydrostatic_restoring_6dof(const HydrostaticData& h, const MassProperti
 /// @param[in] h waterplane and volume data
 /// @param[in] m mass properties
 Matrix5d hydrostatic_restoring(const HydrostaticData& h, const MassProperties& m);
-
-/// 6x6 transformation T = blockdiag(R, R) for a rotation by beta about +z (acts on translation and
-/// rotation vectors alike).
-/// @param[in] beta_rad rotation angle
-Matrix6d rotation_about_z_6dof(double beta_rad);
 
 /// Additional linear roll damping as a fraction of critical:
 /// B44_add = 2 zeta sqrt(C44 (M44 + A44)).

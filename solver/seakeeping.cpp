@@ -19,32 +19,6 @@ namespace {
 constexpr double kGridPower = 1.3;
 }  // namespace
 
-Vector5cd travel_to_hull(const Vector5cd& t, double beta, Complex surge) {
-  const double c = std::cos(beta), s = std::sin(beta);
-  Vector5cd h = t;
-  h(index(Mode::Sway)) = s * surge + c * t(index(Mode::Sway));
-  h(index(Mode::Roll)) = c * t(index(Mode::Roll)) - s * t(index(Mode::Pitch));
-  h(index(Mode::Pitch)) = s * t(index(Mode::Roll)) + c * t(index(Mode::Pitch));
-  return h;
-}
-
-Matrix6d hull_to_travel_6dof(double beta) {
-  const double c = std::cos(beta), s = std::sin(beta);
-  Eigen::Matrix3d r;  // R(-beta)
-  r << c, s, 0, -s, c, 0, 0, 0, 1;
-  Matrix6d t = Matrix6d::Zero();
-  t.topLeftCorner<3, 3>() = r;
-  t.bottomRightCorner<3, 3>() = r;
-  return t;
-}
-
-Matrix5d travel_to_hull_matrix(const Matrix5d& a, double beta) {
-  Matrix6d a6 = Matrix6d::Zero();
-  a6.bottomRightCorner<5, 5>() = a;
-  const Matrix6d t = hull_to_travel_6dof(beta);
-  return (t.transpose() * a6 * t).bottomRightCorner<5, 5>();
-}
-
 HydrostaticData hydrostatic_data(const Hydrostatics& h, double rho, double g) {
   HydrostaticData d;
   d.rho_kg_m3 = rho;
@@ -61,21 +35,13 @@ HydrostaticData hydrostatic_data(const Hydrostatics& h, double rho, double g) {
   return d;
 }
 
-MassProperties rotate_mass_about_z(const MassProperties& m, double psi) {
-  const Eigen::Matrix3d r = Eigen::AngleAxisd(psi, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  MassProperties o = m;
-  o.cog_m = r * m.cog_m;
-  o.inertia_about_cog_kg_m2 = r * m.inertia_about_cog_kg_m2 * r.transpose();
-  return o;
-}
-
 double encounter_frequency_hull(double omega, double k, double u, double v, double chi_hull) {
   // The wave phase at a point moving with the ship: k (x cos chi_h + y sin chi_h) - omega t
   // with x = u t, y = v t, so omega_e = omega - k (u cos chi_h + v sin chi_h).
   return omega - k * (u * std::cos(chi_hull) + v * std::sin(chi_hull));
 }
 
-SeakeepingSolver::SeakeepingSolver(SeakeepingProblem problem) : p_(std::move(problem)) {
+SeakeepingSolver::SeakeepingSolver(SeakeepingProblem problem) : p_(std::move(problem)), drift_rad_(p_.table.drift_deg * M_PI / 180.0) {
   for (const auto& s : p_.table.stations) {
     StripStation st;
     st.x_m = s.x_m;
@@ -276,7 +242,7 @@ ConditionResult SeakeepingSolver::solve(double speed, double heading_deg, double
   // and it enters the travel-frame equations as the rotated tensor (roll-roll cos^2, roll-pitch,
   // pitch-pitch sin^2). Applied to the travel-frame roll diagonal instead, it would be taken from a "roll"
   // stiffened by sin^2(beta) of the pitch restoring and would overdamp the roll of a drifting ship.
-  const double beta = p_.table.drift_deg * M_PI / 180.0;
+  const double beta = drift_rad_;
   const Matrix5d m_h = travel_to_hull_matrix(mass_, beta), c_h = travel_to_hull_matrix(restoring_, beta);
   const Matrix5d a_h = travel_to_hull_matrix(coef.added_mass, beta);
   const int roll = index(Mode::Roll);

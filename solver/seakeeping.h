@@ -14,6 +14,7 @@
 #include "geometry/hydrostatics.h"
 #include "geometry/offset_table.h"
 #include "solver/modes.h"
+#include "solver/frames.h"
 #include "solver/motions.h"
 #include "solver/roll_damping.h"
 #include "solver/strip.h"
@@ -59,29 +60,9 @@ struct ConditionResult {
   double added_roll_damping = 0;
 };
 
-/// Rotate a 5-vector (sway, heave, roll, pitch, yaw) from the travel frame to the hull frame,
-/// v_hull = R(beta) v_travel for (surge, sway) and (roll, pitch), surge taken as zero
-/// (docs/theory.md section 1).
-/// @param[in] v_travel sway, heave, roll, pitch, yaw in travel axes
-/// @param[in] beta_rad drift angle
-/// @param[in] surge_travel the travel-frame surge of the same point (the rigid surge DOF is not
-///            solved; for a point off the origin the rotations still move it along x)
-Vector5cd travel_to_hull(const Vector5cd& v_travel, double beta_rad, Complex surge_travel = 0.0);
-
-/// 6x6 T = blockdiag(R(-beta), R(-beta)): hull components -> travel components.
-Matrix6d hull_to_travel_6dof(double beta_rad);
-
-/// A 5x5 matrix of the travel frame (e.g. added mass) in hull axes: embedded in 6x6 with zero
-/// surge row and column, T^T A T, surge dropped again.
-Matrix5d travel_to_hull_matrix(const Matrix5d& a_travel, double beta_rad);
-
 /// Waterplane and volume data about (0, 0, waterline) from mesh hydrostatics (which are in the
 /// design frame, z from the baseline).
 HydrostaticData hydrostatic_data(const Hydrostatics& h, double rho_kg_m3, double g_m_s2);
-
-/// Mass properties of the same body in axes turned by psi about z (travel = hull turned by
-/// +beta: psi = -beta): centre of gravity rotated as a vector, inertia as a tensor.
-MassProperties rotate_mass_about_z(const MassProperties& m, double psi_rad);
 
 /// Encounter frequency from hull-frame quantities: ship velocity (u, v) in hull axes (v to
 /// port) and wave direction chi_hull relative to the hull x axis. Equals omega - k U cos(chi)
@@ -114,6 +95,8 @@ class SeakeepingSolver {
   const std::vector<StripStation>& stations() const { return stations_; }
   const Matrix5d& mass_matrix() const { return mass_; }
   const Matrix5d& restoring_matrix() const { return restoring_; }
+  /// The drift angle of the cut (rad), the table's drift_deg converted once.
+  double drift_rad() const { return drift_rad_; }
 
  private:
   /// Section solutions at omega_e: cached direct or grid solves, or the interpolation at omega_e, which
@@ -133,6 +116,7 @@ class SeakeepingSolver {
   std::vector<RadiationSolution> interpolated_;             ///< scratch of the last interpolation
   double interpolated_at_ = -1.0;                           ///< its omega_e (< 0: none)
   long section_solves_ = 0;
+  double drift_rad_ = 0;
 };
 
 /// Smallest |encounter frequency| solved; below it the wave is skipped with a note (following seas at

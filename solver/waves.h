@@ -25,7 +25,7 @@ inline double wave_frequency(double k_1_m, const Fluid& fluid) { return std::sqr
 
 /// Wave frequency of a deep-water wave length, omega = sqrt(2 pi g / lambda).
 inline double wave_frequency_of_length(double wavelength_m, const Fluid& fluid) {
-  return wave_frequency(2 * M_PI / wavelength_m, fluid);
+  return std::sqrt(fluid.g_m_s2 * 2 * M_PI / wavelength_m);
 }
 
 /// Encounter frequency omega_e = omega - k U cos chi for a ship at speed U along +x and waves travelling

@@ -23,7 +23,7 @@ driftstrip_test(geometry_tests
   geometry/slicing_test.cpp)
 target_link_libraries(geometry_tests PRIVATE geometry_core geometry_io geometry_cgal)
 
-driftstrip_test(app_tests apps/cli_test.cpp apps/html_report_test.cpp apps/solve_test.cpp apps/wigley_validation_test.cpp)
+driftstrip_test(app_tests apps/cli_test.cpp apps/html_report_test.cpp)
 add_dependencies(app_tests driftstrip)
 target_link_libraries(app_tests PRIVATE driftstrip_app ZLIB::ZLIB)
 
@@ -39,3 +39,6 @@ driftstrip_test(solver_tests
   solver/motions_test.cpp
   solver/seakeeping_test.cpp)
 target_link_libraries(solver_tests PRIVATE solver geometry_io geometry_cgal)
+
+driftstrip_test(pipeline_tests solver/pipeline/seakeeping_case_test.cpp solver/pipeline/wigley_validation_test.cpp)
+target_link_libraries(pipeline_tests PRIVATE seakeeping_pipeline geometry_io)

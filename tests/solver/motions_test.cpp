@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /// @file motions_test.cpp
 /// Mass matrix, restoring matrix, equations of motion.
+#include "solver/frames.h"
 #include "solver/motions.h"
 
 #include <gtest/gtest.h>

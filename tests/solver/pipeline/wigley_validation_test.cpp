@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Wigley hulls in head seas against Journee (1992), "Experiments and calculations on four Wigley
-// hull forms", TU Delft report 909, as quoted in ../shared/hulls/SOURCES.md (Tables 8-III and
-// 10) and theory-notes 3.3. Strip theory lands within 10-20 % of these model tests at the peaks;
+// hull forms", TU Delft report 909 (Tables 8-III and 10; docs/references.md), as transcribed
+// second hand. Strip theory lands within 10-20 % of these model tests at the peaks;
 // the band asserted is 15 % of the measured value plus 0.02 (the table gives two digits).
 // The point-by-point comparison is in docs/validation.md.
 #include <gtest/gtest.h>
@@ -10,7 +10,7 @@
 #include <map>
 #include <memory>
 
-#include "apps/solve_setup.h"
+#include "solver/pipeline/seakeeping_case.h"
 #include "geometry/hydrostatics.h"
 #include "geometry/mesh_io.h"
 
@@ -35,13 +35,16 @@ std::pair<double, double> wigley_head_seas(const std::string& mesh_file, double 
     m.mass_kg = 1000 * h.volume_m3;
     m.cog_m = Eigen::Vector3d(0, 0, 0.170 - T);
     m.inertia_about_cog_kg_m2 = m.mass_kg * Eigen::Vector3d(0.01, 0.75 * 0.75, 0.75 * 0.75).asDiagonal().toDenseMatrix();
-    app::ProblemOptions po;
-    po.lpp_m = L;
-    po.rho_kg_m3 = 1000;
-    po.roll_damping = nullptr;  // head seas: roll is not excited on a symmetric hull
-    po.stations = 24;
-    po.panels = 40;
-    s = std::make_unique<SeakeepingSolver>(app::make_problem(mesh, T, 0.0, m, po));
+    SeakeepingCase sc;
+    sc.mesh = mesh;
+    sc.waterline_z_m = T;
+    sc.mass_hull = m;
+    sc.lpp_m = L;
+    sc.fluid.rho_kg_m3 = 1000;
+    sc.roll_damping = nullptr;  // head seas: roll is not excited on a symmetric hull
+    sc.sections.stations = 24;
+    sc.sections.panels = 40;
+    s = std::make_unique<SeakeepingSolver>(make_problem(sc, 0.0));
   }
   const double w = std::sqrt(g * 2 * M_PI / (lambda_over_l * L));
   const ConditionResult c = s->solve(fn * std::sqrt(g * L), 180, w);

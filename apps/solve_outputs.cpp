@@ -1,0 +1,193 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "apps/solve_outputs.h"
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <set>
+#include <sstream>
+
+#include "apps/cli_common.h"
+#include "apps/wamit_output.h"
+#include "geometry/atomic_file.h"
+
+namespace driftstrip::app {
+namespace {
+
+const char* kModes[5] = {"sway", "heave", "roll", "pitch", "yaw"};
+
+std::string g17(double v) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.10g", v);
+  return b;
+}
+
+/// A 5x5 matrix as rows (sway, heave, roll, pitch, yaw), for summary.json.
+nlohmann::json matrix_json(const Matrix5d& m) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (int i = 0; i < 5; ++i) {
+    std::vector<double> row;
+    for (int j = 0; j < 5; ++j) row.push_back(m(i, j));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+}  // namespace
+
+void write_tables(const SeakeepingResults& res, const SolveReport& scales, const std::filesystem::path& dir) {
+  // Every CSV starts with its header row (pandas.read_csv reads it as it is); what the columns mean is in
+  // summary.json ("files"), README.txt beside them and docs/formats.md.
+  std::ostringstream raos, exc, coef;
+  const std::string keys = "drift_deg,heading_deg,froude,speed_m_s,omega_rad_s,omega_e_rad_s,wavelength_over_lpp,frame,mode,";
+  raos << keys << "amplitude,phase_deg,amplitude_nondim\n";
+  exc << keys << "amplitude,phase_deg,amplitude_nondim\n";
+  coef << "drift_deg,froude,speed_m_s,omega_e_rad_s,mode_i,mode_j,added_mass,damping\n";
+  for (std::size_t d = 0; d < res.drift_deg.size(); ++d) {
+    const double beta_deg = res.drift_deg[d];
+    std::set<std::pair<double, double>> coef_done;  // one coefficient block per speed and encounter frequency
+    for (std::size_t s = 0; s < res.speed_m_s.size(); ++s)
+      for (std::size_t h = 0; h < res.heading_deg.size(); ++h)
+        for (std::size_t wi = 0; wi < res.omega_rad_s.size(); ++wi) {
+          const ConditionResult& r = res.at(d, s, h, wi);
+          const double speed = res.speed_m_s[s], chi = res.heading_deg[h], w = res.omega_rad_s[wi];
+          if (!r.solved) {
+            fmt::print(stderr, "note: drift {} deg, heading {} deg, Fn {:.3f}, omega {:.4f} rad/s: {}\n", beta_deg, chi, r.froude, w,
+                       r.note);
+            continue;
+          }
+          const double kw = r.wave_number_1_m;
+          auto row = [&](std::ostringstream& o, const char* frame, int j, std::complex<double> v, double nondim, double largest) {
+            // The phase of a response that is round-off (a sway of 1e-14 in head seas at beta = 0) is noise:
+            // below kPhaseFloor of the wave's largest nondimensional response it is written as 0.
+            const double phase = nondim > kPhaseFloor * largest ? std::arg(v) * 180 / M_PI : 0.0;
+            o << g17(beta_deg) << "," << g17(chi) << "," << g17(r.froude) << "," << g17(speed) << "," << g17(w) << ","
+              << g17(r.omega_e_rad_s) << "," << g17(r.wavelength_over_lpp) << "," << frame << "," << kModes[j] << ","
+              << g17(std::abs(v)) << "," << g17(phase) << "," << g17(nondim) << "\n";
+          };
+          for (const char* frame : {"travel", "hull"}) {
+            const Vector5cd& m = frame[0] == 't' ? r.motion_travel : r.motion_hull;
+            const Vector5cd& f = frame[0] == 't' ? r.force_travel : r.force_hull;
+            const std::array<double, 5> nm = nondimensional(scales, m, true, kw), nf = nondimensional(scales, f, false, kw);
+            const double mmax = *std::max_element(nm.begin(), nm.end()), fmax = *std::max_element(nf.begin(), nf.end());
+            for (int j = 0; j < 5; ++j) {
+              row(raos, frame, j, m(j), nm[j], mmax);
+              row(exc, frame, j, f(j), nf[j], fmax);
+            }
+          }
+          if (coef_done.insert({speed, r.omega_e_rad_s}).second)
+            for (int i = 0; i < 5; ++i)
+              for (int j = 0; j < 5; ++j)
+                coef << g17(beta_deg) << "," << g17(r.froude) << "," << g17(speed) << "," << g17(r.omega_e_rad_s) << "," << kModes[i]
+                     << "," << kModes[j] << "," << g17(r.added_mass(i, j)) << "," << g17(r.damping(i, j)) << "\n";
+        }
+  }
+  write_file_atomic((dir / "raos.csv").string(), raos.str());
+  write_file_atomic((dir / "excitation.csv").string(), exc.str());
+  write_file_atomic((dir / "coefficients.csv").string(), coef.str());
+}
+
+void write_wamit_sets(const SeakeepingResults& res, const SeakeepingCase& sc, const std::filesystem::path& dir) {
+  // one file set per drift angle and speed (the format has no speed: docs/formats.md#wamit-files)
+  std::filesystem::create_directories(dir / "wamit");
+  for (std::size_t d = 0; d < res.drift_deg.size(); ++d)
+    for (std::size_t s = 0; s < res.speed_m_s.size(); ++s) {
+      WamitSet ws;
+      ws.fluid = sc.fluid;
+      ws.mass = res.drifts[d].mass_travel;
+      ws.restoring = res.drifts[d].restoring_matrix_travel;
+      for (std::size_t h = 0; h < res.heading_deg.size(); ++h)
+        for (std::size_t w = 0; w < res.omega_rad_s.size(); ++w)
+          if (res.at(d, s, h, w).solved) ws.waves.push_back(&res.at(d, s, h, w));
+      write_wamit(dir / "wamit", fmt::format("beta{:g}_fn{:.3f}", res.drift_deg[d], res.speed_m_s[s] / std::sqrt(sc.fluid.g_m_s2 * sc.lpp_m)),
+                  ws);
+    }
+}
+
+nlohmann::json summary_json(const SolveCase& c, const PreparedCase& pc, const SeakeepingResults& res) {
+  const SeakeepingCase& sc = pc.sc;
+  const HydrostaticData& hd = sc.hydro_hull;
+  const MassProperties& mh = sc.mass_hull;
+  const Eigen::Vector3d cob = hd.centre_of_buoyancy_m;
+  const Eigen::Vector3d& k = c.radius_of_gyration_m;
+  nlohmann::json summary;
+  summary["conventions"] = "docs/conventions.md";
+  summary["driftstrip_version"] = kVersion;
+  summary["files"] = {
+      {"raos.csv",
+       "motions at the centre of gravity per wave amplitude A: amplitude m/m (sway, heave) or rad/m (roll, pitch, yaw); "
+       "amplitude_nondim per A or per kA; phase_deg a lead on the wave crest at the origin (0 below 1e-9 of the wave's "
+       "largest response); frame travel or hull; overtaken waves at |omega_e| with conjugated amplitudes"},
+      {"excitation.csv",
+       "exciting forces (N/m) and moments (N m/m) about the origin per wave amplitude; amplitude_nondim: sway, heave / "
+       "(rho g A L B), roll / (rho g A L B^2), pitch, yaw / (rho g A L^2 B)"},
+      {"coefficients.csv", "3D added mass and damping, travel axes, about the origin (midship, waterline), SI"}};
+  summary["case"] = c.case_path;
+  summary["hull"] = c.mesh_path.empty() ? c.offsets_path : c.mesh_path;
+  summary["hydrostatics"] = {
+      {"draft_m", c.draft_m},
+      {"volume_m3", hd.volume_m3},
+      {"displacement_t", c.fluid.rho_kg_m3 * hd.volume_m3 / 1000},
+      {"center_of_buoyancy_m_from_waterline", {cob.x(), cob.y(), cob.z()}},
+      {"waterplane_area_m2", hd.waterplane_area_m2},
+      {"center_of_flotation_m", {hd.int_x_dA_m3 / hd.waterplane_area_m2, hd.int_y_dA_m3 / hd.waterplane_area_m2}},
+      {"gm_transverse_m", pc.gm_m},
+      {"from", pc.mesh_hydrostatics ? "mesh" : "offset table stations"}};
+  if (pc.mesh_hydrostatics) {
+    summary["hydrostatics"]["bm_transverse_m"] = pc.mesh_hydrostatics->bm_transverse_m;
+    summary["hydrostatics"]["bm_longitudinal_m"] = pc.mesh_hydrostatics->bm_longitudinal_m;
+    summary["hydrostatics"]["block_coefficient"] = pc.mesh_hydrostatics->block_coefficient;
+  }
+  summary["mass"] = {{"mass_kg", mh.mass_kg},
+                     {"mass_matrix_hull", matrix_json(res.mass_matrix_hull)},
+                     {"restoring_matrix_hull", matrix_json(res.restoring_matrix_hull)},
+                     {"matrices", "about the origin (midship, waterline), modes sway, heave, roll, pitch, yaw; SI"},
+                     {"cog_m_hull_frame_from_waterline", {mh.cog_m.x(), mh.cog_m.y(), mh.cog_m.z()}},
+                     {"kg_m", c.kg_m},
+                     {"radius_of_gyration_m", {k.x(), k.y(), k.z()}}};
+  summary["inputs"] = {{"lpp_m", c.lpp_m},
+                       {"rho_kg_m3", c.fluid.rho_kg_m3},
+                       {"g_m_s2", c.fluid.g_m_s2},
+                       {"stations", c.stations},
+                       {"panels", c.panels},
+                       {"spacing", c.spacing},
+                       {"irregular_frequency_removal", c.irregular_frequency_removal},
+                       {"roll_critical_fraction", c.roll_critical_fraction},
+                       {"drift_deg", res.drift_deg},
+                       {"heading_deg", res.heading_deg},
+                       {"speed_m_s", res.speed_m_s},
+                       {"omega_rad_s", res.omega_rad_s}};
+  nlohmann::json per_drift = nlohmann::json::array();
+  for (const DriftResult& d : res.drifts)
+    per_drift.push_back({{"drift_deg", d.drift_deg},
+                         {"stations", d.stations},
+                         {"section_solves", d.section_solves},
+                         {"mass_matrix_travel", matrix_json(d.mass_matrix_travel)},
+                         {"restoring_matrix_travel", matrix_json(d.restoring_matrix_travel)}});
+  summary["drift"] = per_drift;
+  summary["skipped_waves"] = res.skipped;
+  summary["skipped_below_omega_e_rad_s"] = kMinEncounterFrequency;
+  summary["overtaken_waves"] = res.overtaken;
+  summary["natural_period_s"] = {
+      {"heave", res.natural_periods.heave_s}, {"roll", res.natural_periods.roll_s}, {"pitch", res.natural_periods.pitch_s}};
+  summary["natural_period_note"] =
+      "zero speed, hull frame, from the hull's own sections (cut across its centreline); the same for every drift angle";
+  // Closed form without added mass, T = 2 pi kxx / sqrt(g GM) (e.g. Lewis 1989, PNA III, ch. 8).
+  summary["roll_natural_period_closed_form_no_added_mass_s"] = 2 * M_PI * k.x() / std::sqrt(c.fluid.g_m_s2 * pc.gm_m);
+  return summary;
+}
+
+std::string folder_readme(const SolveCase& c, const nlohmann::json& summary) {
+  std::string readme = fmt::format(
+      "driftstrip {} results of {}\nhull {}\n\nAxes, units, signs and phases: docs/conventions.md of driftstrip; file formats: "
+      "docs/formats.md.\nInputs, hydrostatics, GM, natural periods and what every column means: summary.json.\n\n",
+      kVersion, c.case_path, summary["hull"].get<std::string>());
+  for (const auto& [name, what] : summary["files"].items()) readme += name + "\n  " + what.get<std::string>() + "\n";
+  readme += "plots/\n  SVG plots of the RAOs and exciting forces, one curve per drift angle (index.html shows them all)\n";
+  if (c.offsets) readme += "offsets/\n  the offset table of each drift angle (docs/formats.md) and their body plans\n";
+  if (c.wamit)
+    readme += "wamit/\n  WAMIT-format files beta{B}_fn{FN}.1 .3 .4 .hst .frc per drift angle and speed, travel axes, ULEN = 1\n";
+  return readme;
+}
+
+}  // namespace driftstrip::app

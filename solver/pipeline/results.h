@@ -1,0 +1,59 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file results.h
+/// The results of a seakeeping case: one table indexed by (drift angle, speed, heading, wave frequency)
+/// holding, per wave, the motions in both frames, the exciting forces and the 3D coefficients, beside the
+/// per-drift cut and the mass and restoring data. The one thing the writers, the plots and later post-
+/// processing (statistics, mean forces, Python) read.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "geometry/offset_table.h"
+#include "solver/seakeeping.h"
+
+namespace driftstrip {
+
+/// What belongs to one drift angle.
+struct DriftResult {
+  double drift_deg = 0;
+  OffsetTable table;              ///< the cut (travel frame)
+  std::size_t stations = 0;       ///< stations with a wetted section
+  long section_solves = 0;        ///< stations x section frequencies solved
+  MassProperties mass_travel;     ///< travel axes, about (0, 0, waterline)
+  Matrix5d mass_matrix_travel;    ///< rigid-body mass matrix about the origin, travel axes
+  Matrix5d restoring_matrix_travel;
+  std::vector<std::string> warnings;  ///< e.g. outside the method's range of validity
+};
+
+/// Zero-speed natural periods in the hull frame (NaN where a mode has no restoring).
+struct NaturalPeriods {
+  double heave_s = 0, roll_s = 0, pitch_s = 0;
+};
+
+/// Every wave of a case. Dimensions, in this order: drift_deg, speed_m_s, heading_deg, omega_rad_s.
+class SeakeepingResults {
+ public:
+  std::vector<double> drift_deg, speed_m_s, heading_deg, omega_rad_s;
+  std::vector<DriftResult> drifts;  ///< one per drift_deg
+  NaturalPeriods natural_periods;   ///< from the hull's own sections (docs/theory.md section 6)
+  Matrix5d mass_matrix_hull = Matrix5d::Zero(), restoring_matrix_hull = Matrix5d::Zero();
+  long overtaken = 0;  ///< waves with omega_e < 0, solved at |omega_e| (docs/theory.md section 5)
+  long skipped = 0;    ///< waves with |omega_e| below kMinEncounterFrequency
+
+  /// Size the table to the four dimensions (every entry unsolved).
+  void allocate();
+  /// The wave (drift d, speed s, heading h, frequency w), indices into the dimension vectors.
+  const ConditionResult& at(std::size_t d, std::size_t s, std::size_t h, std::size_t w) const { return data_[index(d, s, h, w)]; }
+  ConditionResult& at(std::size_t d, std::size_t s, std::size_t h, std::size_t w) { return data_[index(d, s, h, w)]; }
+  /// Number of waves (the product of the dimensions).
+  std::size_t size() const { return data_.size(); }
+
+ private:
+  std::size_t index(std::size_t d, std::size_t s, std::size_t h, std::size_t w) const {
+    return ((d * speed_m_s.size() + s) * heading_deg.size() + h) * omega_rad_s.size() + w;
+  }
+  std::vector<ConditionResult> data_;
+};
+
+}  // namespace driftstrip

@@ -1,0 +1,166 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "solver/pipeline/seakeeping_case.h"
+
+#include <cmath>
+
+#include "solver/station_hydrostatics.h"
+
+namespace driftstrip {
+namespace {
+
+/// The table's stations as strips (waterline-piercing pieces), for station_hydrostatics.
+std::vector<StripStation> raw_stations(const OffsetTable& t) {
+  std::vector<StripStation> out;
+  for (const auto& s : t.stations) {
+    StripStation st;
+    st.x_m = s.x_m;
+    st.weight_m = s.dx_m;
+    for (const auto& p : s.pieces)
+      if (!p.submerged) st.geometry.pieces.push_back(SectionContour{p.points});
+    out.push_back(std::move(st));
+  }
+  return out;
+}
+
+/// Natural period of hull-frame mode j at zero speed (natural_periods).
+double natural_period(SeakeepingSolver& s, int j, const Matrix5d& M, const Matrix5d& C, double beta) {
+  if (!(C(j, j) > 0)) return NAN;
+  double w = std::sqrt(C(j, j) / M(j, j));
+  for (int it = 0; it < 40; ++it) {
+    const double a = travel_to_hull_matrix(s.coefficients(w, 0.0).added_mass, beta)(j, j);
+    if (!(M(j, j) + a > 0)) return NAN;
+    const double wn = std::sqrt(C(j, j) / (M(j, j) + a));
+    if (std::abs(wn - w) < 1e-6 * w) {
+      w = wn;
+      break;
+    }
+    w = 0.5 * (w + wn);
+  }
+  return 2 * M_PI / w;
+}
+
+}  // namespace
+
+HydrostaticData table_hydrostatics_hull(const OffsetTable& t, const Fluid& fluid) {
+  const HydrostaticData travel = hydrostatics_from_stations(raw_stations(t), fluid.rho_kg_m3, fluid.g_m_s2);
+  return rotate_hydrostatic_data(travel, t.drift_deg * M_PI / 180.0);
+}
+
+SeakeepingProblem make_problem(const SeakeepingCase& c, double drift_deg) {
+  SeakeepingProblem p;
+  p.panels = c.sections.panels;
+  static_cast<Fluid&>(p.bem) = c.fluid;
+  p.bem.remove_irregular_frequencies = c.sections.irregular_frequency_removal;
+  p.roll_damping = c.roll_damping;
+  p.lpp_m = c.lpp_m;
+  p.frequency_grid = c.sections.frequency_grid;
+  if (c.table) {
+    p.table = *c.table;
+    p.hydro_travel = hydrostatics_from_stations(raw_stations(p.table), c.fluid.rho_kg_m3, c.fluid.g_m_s2);
+  } else {
+    SlicingOptions so;
+    so.drift_deg = drift_deg;
+    so.waterline_z_m = c.waterline_z_m;
+    so.stations = c.sections.stations;
+    so.spacing = c.sections.spacing;
+    so.source = c.source;
+    DriftCut cut = cut_at_drift(*c.mesh, so);  // the one rotation of the mesh for this drift angle
+    p.table = std::move(cut.table);
+    // the restoring from the hull turned into the travel frame; that this equals the rotated tensors is
+    // tested (tests/solver/seakeeping_test.cpp)
+    p.hydro_travel = hydrostatic_data(cut.travel_hydrostatics, c.fluid.rho_kg_m3, c.fluid.g_m_s2);
+  }
+  p.mass_travel = rotate_mass_about_z(c.mass_hull, -p.table.drift_deg * M_PI / 180.0);
+  return p;
+}
+
+NaturalPeriods natural_periods(SeakeepingSolver& s, const Matrix5d& m, const Matrix5d& c) {
+  const double beta = s.drift_rad();
+  return {natural_period(s, 1, m, c, beta), natural_period(s, 2, m, c, beta), natural_period(s, 3, m, c, beta)};
+}
+
+double travel_breadth_ratio(const OffsetTable& t) {
+  double ymin = INFINITY, ymax = -INFINITY;
+  for (const auto& st : t.stations)
+    for (const auto& piece : st.pieces)
+      if (!piece.submerged && !piece.points.empty()) {
+        ymin = std::min({ymin, piece.points.front().x(), piece.points.back().x()});
+        ymax = std::max({ymax, piece.points.front().x(), piece.points.back().x()});
+      }
+  return (ymax - ymin) / (t.x_max_m - t.x_min_m);
+}
+
+SeakeepingResults solve_case(const SeakeepingCase& c, const PipelineHooks& hooks) {
+  if (c.mesh.has_value() == c.table.has_value()) throw std::invalid_argument("solve_case: give a mesh or an offset table");
+  SeakeepingResults res;
+  res.drift_deg = c.table ? std::vector<double>{c.table->drift_deg} : c.drift_deg;
+  res.speed_m_s = c.speed_m_s;
+  res.heading_deg = c.heading_deg;
+  res.omega_rad_s = c.omega_rad_s;
+  res.allocate();
+  // Hull-frame mass and restoring: the natural periods are the ship's own. At zero speed the drift angle
+  // only turns the cut, and an oblique cut approximates the hull's own sections less well the larger beta:
+  // so they come from the hull cut across its own centreline, once for every drift angle of the case
+  // (docs/theory.md section 6). A table has only its own cut.
+  res.mass_matrix_hull = rigid_body_mass_matrix(c.mass_hull);
+  res.restoring_matrix_hull = hydrostatic_restoring(c.hydro_hull, c.mass_hull);
+  if (c.mesh) {
+    SeakeepingSolver own(make_problem(c, 0.0));
+    res.natural_periods = natural_periods(own, res.mass_matrix_hull, res.restoring_matrix_hull);
+  }
+  auto check_cancel = [&] {
+    if (hooks.cancel && hooks.cancel()) throw Cancelled();
+  };
+  const long total = static_cast<long>(res.size());
+  long done = 0;
+  for (std::size_t d = 0; d < res.drift_deg.size(); ++d) {
+    SeakeepingProblem p = make_problem(c, res.drift_deg[d]);
+    DriftResult dr;
+    dr.drift_deg = res.drift_deg[d];
+    dr.table = p.table;
+    dr.mass_travel = p.mass_travel;
+    const double ratio = travel_breadth_ratio(p.table);
+    if (ratio > kMaxTravelBreadthRatio) {
+      char b[320];
+      std::snprintf(b, sizeof b,
+                    "the hull is %.3g times as wide across its track as it is long along it (above %.3g): strip theory's "
+                    "slenderness no longer holds and the drift results are outside the method's range (docs/theory.md, range "
+                    "of validity)",
+                    ratio, kMaxTravelBreadthRatio);
+      dr.warnings.push_back(b);
+    }
+    if (hooks.cut) hooks.cut(dr);
+    SeakeepingSolver solver(std::move(p));
+    // all encounter frequencies of this drift angle, solved up front on the worker threads
+    std::vector<double> we;
+    for (double speed : res.speed_m_s)
+      for (double chi : res.heading_deg)
+        for (double w : res.omega_rad_s) we.push_back(make_wave_condition(w, speed, chi * M_PI / 180.0, c.fluid.g_m_s2).omega_e_rad_s);
+    check_cancel();
+    solver.precompute(we, c.threads, hooks.cancel);
+    check_cancel();
+    for (std::size_t s = 0; s < res.speed_m_s.size(); ++s)
+      for (std::size_t h = 0; h < res.heading_deg.size(); ++h)
+        for (std::size_t w = 0; w < res.omega_rad_s.size(); ++w) {
+          check_cancel();
+          ConditionResult& r = res.at(d, s, h, w);
+          r = solver.solve(res.speed_m_s[s], res.heading_deg[h], res.omega_rad_s[w]);
+          res.skipped += !r.solved;
+          res.overtaken += r.encounter_reversed;
+          if (hooks.progress) hooks.progress(++done, total);
+        }
+    if (c.table) res.natural_periods = natural_periods(solver, res.mass_matrix_hull, res.restoring_matrix_hull);
+    dr.stations = solver.stations().size();
+    dr.section_solves = solver.section_solves();
+    dr.mass_matrix_travel = solver.mass_matrix();
+    dr.restoring_matrix_travel = solver.restoring_matrix();
+    res.drifts.push_back(std::move(dr));
+  }
+  return res;
+}
+
+void SeakeepingResults::allocate() {
+  data_.assign(drift_deg.size() * speed_m_s.size() * heading_deg.size() * omega_rad_s.size(), ConditionResult{});
+}
+
+}  // namespace driftstrip
