@@ -5,7 +5,7 @@
 /// validated: every error names the key (and line) and what was expected.
 #include <Eigen/Dense>
 
-#include "solver/waves.h"
+#include "solver/waves/waves.h"
 #include <map>
 #include <optional>
 #include <string>

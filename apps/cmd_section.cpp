@@ -12,9 +12,9 @@
 #include "apps/commands.h"
 #include "geometry/atomic_file.h"
 #include "geometry/offset_table.h"
-#include "solver/section_bem.h"
-#include "solver/section_panels.h"
-#include "solver/strip.h"
+#include "solver/section/section_bem.h"
+#include "solver/section/section_panels.h"
+#include "solver/strip/strip.h"
 
 namespace driftstrip::app {
 namespace {

@@ -6,7 +6,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "solver/seakeeping.h"
+#include "apps/solve_setup.h"
+#include "geometry/errors.h"
+#include "solver/motions/frames.h"
 
 namespace driftstrip::app {
 
@@ -14,9 +16,7 @@ std::string pdstrip_input(const SolveCase& c, const OffsetTable& t, const MassPr
                           int sections, std::vector<std::string>* notes) {
   // Records as pdstrip.f90 reads them (list-directed, one READ per line; manual section 21.1). Records 2 to 5 carry
   // no trailing comment (the 2006 code read them in one READ).
-  std::vector<double> speeds;
-  for (double f : c.froude) speeds.push_back(f * std::sqrt(c.fluid.g_m_s2 * c.lpp_m));
-  for (double kn : c.speed_kn) speeds.push_back(kn * 1852.0 / 3600.0);
+  const std::vector<double> speeds = case_speeds(c);
   std::vector<double> lambda;
   for (double r : c.wavelength_over_lpp) lambda.push_back(r * c.lpp_m);
   for (double w : c.omega_rad_s) lambda.push_back(2 * M_PI * c.fluid.g_m_s2 / (w * w));  // deep water
@@ -25,7 +25,7 @@ std::string pdstrip_input(const SolveCase& c, const OffsetTable& t, const MassPr
   if (speeds.size() > 50) throw InputError(c.case_path + ": PDStrip takes at most 50 speeds");
   // The geometry is in the travel frame (the cut at beta), so the mass is too: centre of gravity and inertia
   // turned by -beta about z (docs/conventions.md), which makes the xy product non-zero.
-  const double beta = t.drift_deg * M_PI / 180.0;
+  const double beta = drift_angle_rad(t);
   const MassProperties m = rotate_mass_about_z(mass_hull, -beta);
   const Eigen::Matrix3d& I = m.inertia_about_cog_kg_m2;
   const double mk = m.mass_kg;

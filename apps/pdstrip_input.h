@@ -9,7 +9,7 @@
 
 #include "apps/case_file.h"
 #include "geometry/offset_table.h"
-#include "solver/motions.h"
+#include "solver/motions/motions.h"
 
 namespace driftstrip::app {
 

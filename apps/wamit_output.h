@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "solver/seakeeping.h"
+#include "solver/seakeeping/seakeeping.h"
 
 namespace driftstrip::app {
 

@@ -2,7 +2,7 @@
 // Shared section geometries for the benchmark and the result-dump tool.
 #pragma once
 
-#include "solver/section_bem.h"
+#include "solver/section/section_bem.h"
 
 #include <cmath>
 #include <vector>

@@ -5,9 +5,9 @@
 // Run: ./build/section_bem_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 // (the machine is shared: read the CPU column, medians).
 #include "bench/bench_sections.h"
-#include "solver/detail/dense_kernels.h"
-#include "solver/detail/panel_rows.h"
-#include "solver/green2d.h"
+#include "solver/section/detail/dense_kernels.h"
+#include "solver/section/detail/panel_rows.h"
+#include "solver/section/green2d.h"
 
 #include <benchmark/benchmark.h>
 

@@ -7,8 +7,8 @@
 #include "solver/pipeline/seakeeping_case.h"
 #include "geometry/hydrostatics.h"
 #include "geometry/mesh_io.h"
-#include "solver/section_bem.h"
-#include "solver/section_panels.h"
+#include "solver/section/section_bem.h"
+#include "solver/section/section_panels.h"
 
 namespace {
 using namespace driftstrip;

@@ -1,17 +1,20 @@
 # solver: Green function, section BEM, strip integration, motions. Eigen only; from geometry it
 # takes the OffsetTable value type (and Hydrostatics for the restoring data), never a mesh.
+# Folders after the physics: waves (fluid, dispersion, encounter), section (Green function, E1, panels, the
+# section BEM and its kernels), strip (strip integration), motions (modes, frames, mass and restoring, roll
+# damping, equations of motion), seakeeping (the solver of one drift angle). docs/architecture.md.
 add_library(solver STATIC
-  complex_expint.cpp
-  green2d.cpp
-  section_bem.cpp
-  section_panels.cpp
-  modes.cpp
-  strip.cpp
-  station_hydrostatics.cpp
-  motions.cpp
-  frames.cpp
-  roll_damping.cpp
-  seakeeping.cpp
+  section/complex_expint.cpp
+  section/green2d.cpp
+  section/section_bem.cpp
+  section/section_panels.cpp
+  motions/modes.cpp
+  strip/strip.cpp
+  strip/station_hydrostatics.cpp
+  motions/motions.cpp
+  motions/frames.cpp
+  motions/roll_damping.cpp
+  seakeeping/seakeeping.cpp
 )
 target_include_directories(solver PUBLIC ${PROJECT_SOURCE_DIR})
 
@@ -21,8 +24,8 @@ target_include_directories(solver PUBLIC ${PROJECT_SOURCE_DIR})
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag("-mavx2 -mfma" DRIFTSTRIP_COMPILER_HAS_AVX2)
 if(DRIFTSTRIP_COMPILER_HAS_AVX2 AND CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
-  target_sources(solver PRIVATE detail/green_kernels_avx2.cpp)
-  set_source_files_properties(detail/green_kernels_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+  target_sources(solver PRIVATE section/detail/green_kernels_avx2.cpp)
+  set_source_files_properties(section/detail/green_kernels_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
   target_compile_definitions(solver PUBLIC DRIFTSTRIP_HAVE_AVX2_KERNELS=1)  # public: dense_kernels.h is inline
   target_link_libraries(solver PRIVATE mvec)  # glibc's vector exp/sin/cos (libc6-dev)
 endif()

@@ -31,13 +31,13 @@ driftstrip_test(fuzz_corpus_tests fuzz/corpus_test.cpp)
 target_link_libraries(fuzz_corpus_tests PRIVATE driftstrip_case geometry_core)
 
 driftstrip_test(solver_tests
-  solver/complex_expint_test.cpp
-  solver/green2d_test.cpp
-  solver/section_bem_test.cpp
-  solver/section_panels_test.cpp
-  solver/strip_test.cpp
-  solver/motions_test.cpp
-  solver/seakeeping_test.cpp)
+  solver/section/complex_expint_test.cpp
+  solver/section/green2d_test.cpp
+  solver/section/section_bem_test.cpp
+  solver/section/section_panels_test.cpp
+  solver/strip/strip_test.cpp
+  solver/motions/motions_test.cpp
+  solver/seakeeping/seakeeping_test.cpp)
 target_link_libraries(solver_tests PRIVATE solver geometry_io geometry_cgal)
 
 driftstrip_test(pipeline_tests solver/pipeline/seakeeping_case_test.cpp solver/pipeline/wigley_validation_test.cpp)

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "geometry/offset_table.h"
-#include "solver/seakeeping.h"
+#include "solver/seakeeping/seakeeping.h"
 
 namespace driftstrip {
 

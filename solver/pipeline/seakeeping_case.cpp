@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "solver/station_hydrostatics.h"
+#include "solver/strip/station_hydrostatics.h"
 
 namespace driftstrip {
 namespace {
@@ -43,7 +43,7 @@ double natural_period(SeakeepingSolver& s, int j, const Matrix5d& M, const Matri
 
 HydrostaticData table_hydrostatics_hull(const OffsetTable& t, const Fluid& fluid) {
   const HydrostaticData travel = hydrostatics_from_stations(raw_stations(t), fluid.rho_kg_m3, fluid.g_m_s2);
-  return rotate_hydrostatic_data(travel, t.drift_deg * M_PI / 180.0);
+  return rotate_hydrostatic_data(travel, drift_angle_rad(t));
 }
 
 SeakeepingProblem make_problem(const SeakeepingCase& c, double drift_deg) {
@@ -70,7 +70,7 @@ SeakeepingProblem make_problem(const SeakeepingCase& c, double drift_deg) {
     // tested (tests/solver/seakeeping_test.cpp)
     p.hydro_travel = hydrostatic_data(cut.travel_hydrostatics, c.fluid.rho_kg_m3, c.fluid.g_m_s2);
   }
-  p.mass_travel = rotate_mass_about_z(c.mass_hull, -p.table.drift_deg * M_PI / 180.0);
+  p.mass_travel = rotate_mass_about_z(c.mass_hull, -drift_angle_rad(p.table));
   return p;
 }
 

@@ -12,8 +12,8 @@
 
 #include "geometry/slicing.h"
 #include "solver/pipeline/results.h"
-#include "solver/roll_damping.h"
-#include "solver/waves.h"
+#include "solver/motions/roll_damping.h"
+#include "solver/waves/waves.h"
 
 namespace driftstrip {
 

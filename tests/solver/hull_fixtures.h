@@ -2,7 +2,7 @@
 #pragma once
 /// @file hull_fixtures.h
 /// Analytic hulls and sections for the strip tests (test-only code).
-#include "solver/strip.h"
+#include "solver/strip/strip.h"
 
 #include <cmath>
 #include <random>

@@ -1,0 +1,286 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "solver/seakeeping/seakeeping.h"
+
+#include <algorithm>
+#include <cmath>
+#include <atomic>
+#include <exception>
+#include <mutex>
+#include <sstream>
+#include <system_error>
+#include <thread>
+#include <stdexcept>
+
+#include "solver/section/section_panels.h"
+
+namespace driftstrip {
+namespace {
+/// Grading of the frequency grid (precompute): omega_i = lo + (hi - lo) (i / (n - 1))^kGridPower.
+constexpr double kGridPower = 1.3;
+}  // namespace
+
+HydrostaticData hydrostatic_data(const Hydrostatics& h, double rho, double g) {
+  HydrostaticData d;
+  d.rho_kg_m3 = rho;
+  d.g_m_s2 = g;
+  const double A = h.waterplane_area_m2, xf = h.center_of_flotation_m.x(), yf = h.center_of_flotation_m.y();
+  d.waterplane_area_m2 = A;
+  d.int_x_dA_m3 = A * xf;
+  d.int_y_dA_m3 = A * yf;
+  d.int_x2_dA_m4 = h.waterplane_iyy_m4 + A * xf * xf;
+  d.int_y2_dA_m4 = h.waterplane_ixx_m4 + A * yf * yf;
+  d.int_xy_dA_m4 = h.waterplane_ixy_m4 + A * xf * yf;
+  d.volume_m3 = h.volume_m3;
+  d.centre_of_buoyancy_m = h.center_of_buoyancy_m - Eigen::Vector3d(0, 0, h.waterline_z_m);
+  return d;
+}
+
+double encounter_frequency_hull(double omega, double k, double u, double v, double chi_hull) {
+  // The wave phase at a point moving with the ship: k (x cos chi_h + y sin chi_h) - omega t
+  // with x = u t, y = v t, so omega_e = omega - k (u cos chi_h + v sin chi_h).
+  return omega - k * (u * std::cos(chi_hull) + v * std::sin(chi_hull));
+}
+
+SeakeepingSolver::SeakeepingSolver(SeakeepingProblem problem) : p_(std::move(problem)), drift_rad_(drift_angle_rad(p_.table)) {
+  for (const auto& s : p_.table.stations) {
+    StripStation st;
+    st.x_m = s.x_m;
+    st.weight_m = s.dx_m;
+    st.geometry = station_geometry(s, p_.panels);
+    if (!st.geometry.pieces.empty()) stations_.push_back(std::move(st));
+  }
+  if (stations_.size() < 2) throw std::invalid_argument("fewer than two stations have a wetted section");
+  strip_hull_ = std::make_unique<StripHull>(stations_);
+  mass_ = rigid_body_mass_matrix(p_.mass_travel);
+  restoring_ = hydrostatic_restoring(p_.hydro_travel, p_.mass_travel);
+}
+
+const std::vector<RadiationSolution>& SeakeepingSolver::sections_at(double omega_e) {
+  auto it = cache_.find(omega_e);
+  if (it != cache_.end()) return it->second;
+  if (grid_.size() >= 4 && omega_e >= grid_.front() && omega_e <= grid_.back()) {
+    if (interpolated_at_ != omega_e) {
+      interpolate(omega_e, interpolated_);
+      interpolated_at_ = omega_e;
+    }
+    return interpolated_;
+  }
+  auto sol = solve_stations(stations_, omega_e, p_.bem);
+  section_solves_ += static_cast<long>(stations_.size());
+  return cache_.emplace(omega_e, std::move(sol)).first->second;
+}
+
+void SeakeepingSolver::precompute(const std::vector<double>& omegas, int threads, const std::function<bool()>& cancel) {
+  std::vector<double> todo;
+  for (double w : omegas) {
+    const double a = std::abs(w);  // omega_e < 0 is solved at |omega_e| (see solve)
+    if (a >= kMinEncounterFrequency && !cache_.count(a)) todo.push_back(a);
+  }
+  std::sort(todo.begin(), todo.end());
+  todo.erase(std::unique(todo.begin(), todo.end()), todo.end());
+  if (todo.empty()) return;
+  if (p_.frequency_grid >= 4 && static_cast<int>(todo.size()) > p_.frequency_grid) {
+    // A grid over the requested range (interpolation needs it to cover every frequency), graded towards the
+    // low frequencies: omega_i = lo + (hi - lo) u_i^kGridPower with u uniform. The section potentials vary
+    // fastest there (K B small: the sway added mass goes like log K B); with the power 1.3 a 36-point grid
+    // interpolates the SR108 RAOs as well as 40 uniform points did (docs/theory.md, frequency grid).
+    const double lo = todo.front(), hi = todo.back();
+    grid_.clear();
+    interpolated_at_ = -1.0;  // the scratch interpolation belongs to the old grid
+    for (int i = 0; i < p_.frequency_grid; ++i)
+      grid_.push_back(lo + (hi - lo) * std::pow(static_cast<double>(i) / (p_.frequency_grid - 1), kGridPower));
+    grid_.back() = hi;  // exactly (pow(1, p) is 1, but keep the end exact whatever the power)
+    solve_into_cache(grid_, threads, cancel);
+    return;
+  }
+  solve_into_cache(todo, threads, cancel);
+}
+
+void SeakeepingSolver::solve_into_cache(const std::vector<double>& omegas, int threads, const std::function<bool()>& cancel) {
+  std::vector<double> todo;
+  for (double w : omegas)
+    if (!cache_.count(w)) todo.push_back(w);
+  if (todo.empty()) return;
+  const std::size_t ns = stations_.size();
+  std::vector<std::vector<RadiationSolution>> out(todo.size(), std::vector<RadiationSolution>(ns));
+  // One task per station: its SectionSolver keeps the frequency-independent influence terms for
+  // the whole sweep (section_bem.h; results identical to separate solves). Each task writes only
+  // its own slots, so any number of threads gives the same bits.
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  auto work = [&] {
+    for (std::size_t k; (k = next.fetch_add(1)) < ns;) {
+      try {
+        SectionSolver section(stations_[k].geometry, p_.bem);
+        for (std::size_t f = 0; f < todo.size(); ++f) {
+          if (cancel && cancel()) throw Cancelled();
+          out[f][k] = section.radiation(todo[f]);
+          const RadiationSolution& r = out[f][k];
+          if (!r.added_mass.allFinite() || !r.damping.allFinite() || !r.potential.allFinite())
+            throw std::runtime_error("non-finite section coefficients at stage 'section', station x = " +
+                                     std::to_string(stations_[k].x_m) + " m, omega_e = " + std::to_string(todo[f]) + " rad/s");
+        }
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(failure_mutex);
+        if (!failure) failure = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  try {
+    for (int i = 1; i < std::max(1, threads); ++i) pool.emplace_back(work);
+  } catch (const std::system_error&) {
+    // fewer threads than asked for (resource limits): the started ones and this one share the work
+  }
+  work();
+  for (auto& th : pool) th.join();
+  if (failure) std::rethrow_exception(failure);
+  for (std::size_t f = 0; f < todo.size(); ++f) {
+    section_solves_ += static_cast<long>(ns);
+    cache_.emplace(todo[f], std::move(out[f]));
+  }
+}
+
+void SeakeepingSolver::interpolate(double w, std::vector<RadiationSolution>& out) const {
+  // 4-point Lagrange interpolation in omega on the graded grid (3rd order; the grid spans every
+  // requested frequency). The potentials are interpolated and a, b recomputed from them at w
+  // exactly as the BEM does (a = rho Re T, b = -rho w Im T, T_kj = -sum psi_j n_k ds in the
+  // API's e^{+i omega t} convention), so that coefficients and potentials stay consistent.
+  const int n = static_cast<int>(grid_.size());
+  // interval of w from the inverse of the grading, then the stencil of four nodes around it
+  const double u = std::pow(std::clamp((w - grid_.front()) / (grid_.back() - grid_.front()), 0.0, 1.0), 1.0 / kGridPower);
+  int i0 = static_cast<int>(std::floor(u * (n - 1))) - 1;
+  i0 = std::clamp(i0, 0, n - 4);
+  double wt[4];
+  for (int a = 0; a < 4; ++a) {
+    wt[a] = 1.0;
+    for (int b = 0; b < 4; ++b)
+      if (b != a) wt[a] *= (w - grid_[i0 + b]) / (grid_[i0 + a] - grid_[i0 + b]);
+  }
+  out.resize(stations_.size());
+  for (std::size_t k = 0; k < stations_.size(); ++k) {
+    const RadiationSolution& g0 = cache_.at(grid_[i0])[k];
+    const RadiationSolution& g1 = cache_.at(grid_[i0 + 1])[k];
+    const RadiationSolution& g2 = cache_.at(grid_[i0 + 2])[k];
+    const RadiationSolution& g3 = cache_.at(grid_[i0 + 3])[k];
+    // Geometry from the first grid solution; potentials and Kochin functions interpolated in one pass each
+    // (the same sums, in the same order, as accumulating them from zero).
+    RadiationSolution& r = out[k];
+    r.omega_rad_s = w;
+    r.wave_number_1_m = wave_number(w, p_.bem);
+    r.panels = g0.panels;
+    r.normal_velocity = g0.normal_velocity;
+    r.interior_points = g0.interior_points;
+    r.potential = wt[0] * g0.potential + wt[1] * g1.potential + wt[2] * g2.potential + wt[3] * g3.potential;
+    r.kochin_plus = wt[0] * g0.kochin_plus + wt[1] * g1.kochin_plus + wt[2] * g2.kochin_plus + wt[3] * g3.kochin_plus;
+    r.kochin_minus = wt[0] * g0.kochin_minus + wt[1] * g1.kochin_minus + wt[2] * g2.kochin_minus + wt[3] * g3.kochin_minus;
+    Eigen::Matrix3cd T = Eigen::Matrix3cd::Zero();
+    for (std::size_t p = 0; p < r.panels.size(); ++p)
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+          T(i, j) -= r.potential(static_cast<Eigen::Index>(p), j) * r.normal_velocity(static_cast<Eigen::Index>(p), i) *
+                     r.panels[p].length;
+    r.added_mass = p_.bem.rho_kg_m3 * T.real();
+    r.damping = -p_.bem.rho_kg_m3 * w * T.imag();
+    r.wave_amplitude_plus = r.wave_number_1_m * r.kochin_plus.cwiseAbs();
+    r.wave_amplitude_minus = r.wave_number_1_m * r.kochin_minus.cwiseAbs();
+  }
+}
+
+StripCoefficients SeakeepingSolver::coefficients(double omega_e, double speed) {
+  StripOptions so;
+  so.rho_kg_m3 = p_.bem.rho_kg_m3;
+  so.g_m_s2 = p_.bem.g_m_s2;
+  so.transom_terms = p_.transom_terms;
+  return strip_coefficients(stations_, sections_at(omega_e), speed, so);
+}
+
+ConditionResult SeakeepingSolver::solve(double speed, double heading_deg, double omega) {
+  ConditionResult r;
+  r.drift_deg = p_.table.drift_deg;
+  r.heading_deg = heading_deg;
+  r.speed_m_s = speed;
+  r.froude = p_.lpp_m > 0 ? speed / std::sqrt(p_.bem.g_m_s2 * p_.lpp_m) : 0.0;
+  const WaveCondition wave = make_wave_condition(omega, speed, heading_deg * M_PI / 180.0, p_.bem.g_m_s2);
+  r.omega_rad_s = omega;
+  r.omega_e_rad_s = wave.omega_e_rad_s;
+  r.wave_number_1_m = wave.wave_number_1_m;
+  r.wavelength_over_lpp = p_.lpp_m > 0 ? 2 * M_PI / wave.wave_number_1_m / p_.lpp_m : 0.0;
+  if (!(std::abs(wave.omega_e_rad_s) >= kMinEncounterFrequency)) {
+    std::ostringstream o;
+    o << "encounter frequency " << wave.omega_e_rad_s << " rad/s is near zero (the wave keeps pace with the ship): skipped";
+    r.note = o.str();
+    return r;
+  }
+  // The ship overtakes the waves (U cos chi > c, following and quartering seas): omega_e < 0. The problem
+  // with time factor e^{i omega_e t} is the complex conjugate of one at |omega_e|: the section potentials
+  // at -|omega_e| are the conjugates of those at |omega_e| (the radiation condition conjugates with the
+  // time factor), STF's U/(i omega_e) is imaginary and conjugates to U/(i |omega_e|), so the 3D A and B
+  // are those at |omega_e|; and conj F(omega_e; omega, chi) = F(|omega_e|; -omega, chi + pi) term by term
+  // (e^{-ik(x cos chi + y sin chi)} -> e^{+ik(...)}, the factor omega of the diffraction -> -omega).
+  // Solving that conjugate problem gives conj(xi), which is what is reported with |omega_e|:
+  // Re(xi e^{i omega_e t}) = Re(conj(xi) e^{i |omega_e| t}) (docs/theory.md, following seas).
+  WaveCondition solved_wave = wave;
+  r.encounter_reversed = wave.omega_e_rad_s < 0;
+  if (r.encounter_reversed) {
+    solved_wave.omega_e_rad_s = -wave.omega_e_rad_s;
+    solved_wave.omega_rad_s = -wave.omega_rad_s;
+    solved_wave.heading_rad = wave.heading_rad + M_PI;
+    r.omega_e_rad_s = solved_wave.omega_e_rad_s;
+  }
+  const auto& sections = sections_at(solved_wave.omega_e_rad_s);
+  StripOptions so;
+  so.rho_kg_m3 = p_.bem.rho_kg_m3;
+  so.g_m_s2 = p_.bem.g_m_s2;
+  so.transom_terms = p_.transom_terms;
+  const StripCondition strip = strip_condition(*strip_hull_, sections, solved_wave, so);
+  const StripCoefficients& coef = strip.coefficients;
+  const WaveExcitation& exc = strip.excitation;
+  // The added (viscous) roll damping acts on the ship's own roll, about its x axis: the model gives the
+  // hull-frame B44 (e.g. a fraction of critical of the hull-frame roll, B44 = 2 zeta sqrt(C44 (M44 + A44))),
+  // and it enters the travel-frame equations as the rotated tensor (roll-roll cos^2, roll-pitch,
+  // pitch-pitch sin^2). Applied to the travel-frame roll diagonal instead, it would be taken from a "roll"
+  // stiffened by sin^2(beta) of the pitch restoring and would overdamp the roll of a drifting ship.
+  const double beta = drift_rad_;
+  const Matrix5d m_h = travel_to_hull_matrix(mass_, beta), c_h = travel_to_hull_matrix(restoring_, beta);
+  const Matrix5d a_h = travel_to_hull_matrix(coef.added_mass, beta);
+  const int roll = index(Mode::Roll);
+  Matrix5d b_add_h = Matrix5d::Zero();
+  if (p_.roll_damping) {
+    RollDampingContext ctx;
+    ctx.omega_e_rad_s = solved_wave.omega_e_rad_s;
+    ctx.speed_m_s = speed;
+    ctx.drift_rad = beta;
+    ctx.c44_n_m = c_h(roll, roll);
+    ctx.m44_kg_m2 = m_h(roll, roll);
+    ctx.a44_kg_m2 = a_h(roll, roll);
+    ctx.b44_potential_n_m_s = travel_to_hull_matrix(coef.damping, beta)(roll, roll);
+    ctx.stations = &stations_;
+    b_add_h(roll, roll) = p_.roll_damping->b44(ctx);
+  }
+  const Matrix5d b_add = travel_to_hull_matrix(b_add_h, -beta);  // hull -> travel: T B T^T
+  const MotionResponse resp =
+      solve_motions(mass_, coef.added_mass, coef.damping + b_add, restoring_, exc.total, solved_wave);
+  r.added_mass = coef.added_mass;
+  r.damping = coef.damping;
+  r.added_roll_damping = b_add_h(roll, roll);
+  r.force_travel = exc.total;
+  r.froude_krylov_travel = exc.froude_krylov;
+  r.diffraction_travel = exc.diffraction;
+  // Translations at the centre of gravity: xi_t + xi_r x r_G (rotations are the same everywhere).
+  const Eigen::Vector3cd tg = translation_at_point(resp, p_.mass_travel.cog_m);
+  r.motion_travel = resp.xi;
+  r.motion_travel(index(Mode::Sway)) = tg.y();
+  r.motion_travel(index(Mode::Heave)) = tg.z();
+  r.motion_hull = travel_to_hull(r.motion_travel, beta, tg.x());
+  r.force_hull = travel_to_hull(r.force_travel, beta);
+  for (int j = 0; j < 5; ++j)
+    if (!std::isfinite(std::abs(r.motion_travel(j))) || !std::isfinite(std::abs(r.force_travel(j))))
+      throw std::runtime_error("non-finite motion or force at omega = " + std::to_string(omega) + " rad/s, heading " +
+                               std::to_string(heading_deg) + " deg: stage 'motions'");
+  r.solved = true;
+  return r;
+}
+
+}  // namespace driftstrip

@@ -1,0 +1,127 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file seakeeping.h
+/// The staged pipeline for one drift angle: offset table (travel frame) -> panel sections ->
+/// section solutions per encounter frequency (cached) -> STF strip coefficients and exciting
+/// forces -> 5-DOF motions in the travel frame and, rotated, in the hull frame (docs/theory.md).
+#include <functional>
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "geometry/hydrostatics.h"
+#include "geometry/offset_table.h"
+#include "solver/motions/modes.h"
+#include "solver/motions/frames.h"
+#include "solver/motions/motions.h"
+#include "solver/motions/roll_damping.h"
+#include "solver/strip/strip.h"
+
+namespace driftstrip {
+
+/// Everything fixed for one drift angle.
+struct SeakeepingProblem {
+  OffsetTable table;             ///< cut at drift_deg, travel frame
+  int panels = 60;               ///< panels per station (shared out between pieces)
+  BemOptions bem;                ///< density, gravity, irregular-frequency removal
+  MassProperties mass_travel;    ///< about the origin, travel axes
+  HydrostaticData hydro_travel;  ///< waterplane and volume, travel axes
+  /// The additional (viscous) roll damping (roll_damping.h); null: none.
+  std::shared_ptr<const RollDampingModel> roll_damping = std::make_shared<FractionOfCriticalRollDamping>(0.05);
+  double lpp_m = 0;  ///< for lambda/L
+  bool transom_terms = true;
+  /// Section solutions on a grid of this many encounter frequencies (graded towards the low ones),
+  /// interpolated between them, when a precompute asks for more distinct frequencies than that
+  /// (0: always solve directly).
+  int frequency_grid = 36;
+};
+
+/// Thrown by SeakeepingSolver::precompute when its cancel callback asks to stop.
+struct Cancelled : std::runtime_error {
+  Cancelled() : std::runtime_error("cancelled") {}
+};
+
+/// Results for one wave.
+struct ConditionResult {
+  double drift_deg = 0, heading_deg = 0, speed_m_s = 0, froude = 0;
+  double omega_rad_s = 0, omega_e_rad_s = 0, wave_number_1_m = 0, wavelength_over_lpp = 0;
+  bool solved = false;                 ///< false: skipped (see note)
+  /// The ship overtakes the waves (omega - k U cos chi < 0): omega_e_rad_s holds |omega_e| and every complex
+  /// amplitude is conjugated, so that Re(x e^{i |omega_e| t}) is the response (docs/theory.md, following seas).
+  bool encounter_reversed = false;
+  std::string note;                    ///< why it was skipped, or a warning
+  Vector5cd motion_travel;             ///< at the centre of gravity, travel axes, per unit A (rad/m for rotations)
+  Vector5cd motion_hull;               ///< the same in hull axes
+  Vector5cd force_travel, force_hull;  ///< exciting forces/moments about the origin per unit A
+  Vector5cd froude_krylov_travel, diffraction_travel;
+  Matrix5d added_mass, damping;  ///< 3D, travel axes, about the origin (damping without the roll addition)
+  double added_roll_damping = 0;
+};
+
+/// Waterplane and volume data about (0, 0, waterline) from mesh hydrostatics (which are in the
+/// design frame, z from the baseline).
+HydrostaticData hydrostatic_data(const Hydrostatics& h, double rho_kg_m3, double g_m_s2);
+
+/// Encounter frequency from hull-frame quantities: ship velocity (u, v) in hull axes (v to
+/// port) and wave direction chi_hull relative to the hull x axis. Equals omega - k U cos(chi)
+/// with chi = chi_hull - beta (docs/theory.md).
+double encounter_frequency_hull(double omega, double k, double u, double v, double chi_hull);
+
+/// Solver for one drift angle, with the section solutions cached per encounter frequency, so
+/// that many speeds and headings at the same omega_e (e.g. all speeds in beam seas) solve each
+/// section once.
+class SeakeepingSolver {
+ public:
+  explicit SeakeepingSolver(SeakeepingProblem problem);
+  /// Solve one wave. @param[in] speed_m_s U @param[in] heading_deg chi @param[in] omega_rad_s omega
+  ConditionResult solve(double speed_m_s, double heading_deg, double omega_rad_s);
+  /// Solve every station at each of these encounter frequencies (those not yet cached) on
+  /// `threads` threads. With more distinct frequencies than problem.frequency_grid, the sections
+  /// are solved on a uniform grid of that many frequencies spanning them, and later requests are
+  /// interpolated from it (docs/theory.md section 2). Each (station, frequency) pair is an independent task written to its own
+  /// slot, so the results are bit-identical for any number of threads.
+  /// @param[in] omega_e_rad_s encounter frequencies (negative ones are solved at their absolute value; those
+  ///            with |omega_e| < kMinEncounterFrequency are left out)
+  /// @param[in] threads worker threads (>= 1)
+  /// @param[in] cancel polled between section solves; when it returns true the sweep stops and
+  ///            throws Cancelled (nothing is cached from it)
+  void precompute(const std::vector<double>& omega_e_rad_s, int threads, const std::function<bool()>& cancel = {});
+  /// 3D added mass and damping (travel axes) at an encounter frequency and speed.
+  StripCoefficients coefficients(double omega_e_rad_s, double speed_m_s);
+  /// Section solves so far (stations x distinct omega_e).
+  long section_solves() const { return section_solves_; }
+  const std::vector<StripStation>& stations() const { return stations_; }
+  const Matrix5d& mass_matrix() const { return mass_; }
+  const Matrix5d& restoring_matrix() const { return restoring_; }
+  /// The drift angle of the cut (rad), the table's drift_deg converted once.
+  double drift_rad() const { return drift_rad_; }
+
+ private:
+  /// Section solutions at omega_e: cached direct or grid solves, or the interpolation at omega_e, which
+  /// lives in a scratch vector reused by the next interpolating call (the reference is valid until then).
+  const std::vector<RadiationSolution>& sections_at(double omega_e);
+  /// Solve all stations at each frequency (threads as in precompute) into the cache.
+  void solve_into_cache(const std::vector<double>& omegas, int threads, const std::function<bool()>& cancel);
+  /// Interpolated solutions at omega_e from the frequency grid (4-point Lagrange in omega), written into
+  /// out (one per station), reusing its storage.
+  void interpolate(double omega_e, std::vector<RadiationSolution>& out) const;
+  std::vector<double> grid_;  ///< sorted grid frequencies (empty: no grid)
+  SeakeepingProblem p_;
+  std::vector<StripStation> stations_;
+  std::unique_ptr<StripHull> strip_hull_;  ///< frequency-independent strip data of stations_
+  Matrix5d mass_, restoring_;
+  std::map<double, std::vector<RadiationSolution>> cache_;  ///< solved frequencies (grid or direct)
+  std::vector<RadiationSolution> interpolated_;             ///< scratch of the last interpolation
+  double interpolated_at_ = -1.0;                           ///< its omega_e (< 0: none)
+  long section_solves_ = 0;
+  double drift_rad_ = 0;
+};
+
+/// Smallest |encounter frequency| solved; below it the wave is skipped with a note (following seas at
+/// the speed where the wave keeps pace with the ship: the response is quasi-static and strip theory's
+/// U/(i omega_e) terms diverge). Waves with omega_e < -kMinEncounterFrequency are solved (encounter_reversed).
+inline constexpr double kMinEncounterFrequency = 0.05;  // rad/s
+
+}  // namespace driftstrip

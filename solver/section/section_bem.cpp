@@ -1,0 +1,654 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Close-fit 2D section panel method; see section_bem.h for the formulation and the conventions.
+#include "solver/section/section_bem.h"
+
+#include "solver/section/green2d.h"
+#include "geometry/segment_sweep.h"
+#include "solver/section/detail/exp_moments.h"
+#include "solver/section/detail/panel_rows.h"
+#include "solver/section/detail/dense_kernels.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+#include <Eigen/QR>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace driftstrip {
+namespace {
+
+using cd = std::complex<double>;
+using Eigen::Vector2d;
+constexpr double kPi = 3.14159265358979323846264338327950288;
+const cd kI(0.0, 1.0);
+
+// ------------------------------------------------------------------------------------------------------
+// Geometry validation
+
+/// Twice the signed area of triangle (a, b, c): > 0 if a -> b -> c turns left (counter-clockwise).
+double orient(const Vector2d& a, const Vector2d& b, const Vector2d& c) {
+  return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
+}
+
+/// True if point c lies on segment [a, b] within distance tol.
+bool on_segment(const Vector2d& a, const Vector2d& b, const Vector2d& c, double tol) {
+  const Vector2d d = b - a;
+  const double L2 = d.squaredNorm();
+  const double s = L2 > 0.0 ? std::clamp((c - a).dot(d) / L2, 0.0, 1.0) : 0.0;
+  return (a + s * d - c).norm() <= tol;
+}
+
+/// True if the closed segments [a, b] and [c, d] intersect or touch (within tol).
+bool segments_intersect(const Vector2d& a, const Vector2d& b, const Vector2d& c, const Vector2d& d, double tol) {
+  if (std::max(a.x(), b.x()) + tol < std::min(c.x(), d.x()) || std::max(c.x(), d.x()) + tol < std::min(a.x(), b.x()) ||
+      std::max(a.y(), b.y()) + tol < std::min(c.y(), d.y()) || std::max(c.y(), d.y()) + tol < std::min(a.y(), b.y())) {
+    return false;
+  }
+  const double o1 = orient(a, b, c), o2 = orient(a, b, d), o3 = orient(c, d, a), o4 = orient(c, d, b);
+  if (((o1 > 0 && o2 < 0) || (o1 < 0 && o2 > 0)) && ((o3 > 0 && o4 < 0) || (o3 < 0 && o4 > 0))) return true;
+  return on_segment(a, b, c, tol) || on_segment(a, b, d, tol) || on_segment(c, d, a, tol) || on_segment(c, d, b, tol);
+}
+
+[[noreturn]] void fail(const std::string& msg) { throw std::invalid_argument("validate_section: " + msg); }
+
+std::string pt(const Vector2d& p) {
+  std::ostringstream s;
+  s.precision(12);
+  s << "(" << p.x() << ", " << p.y() << ")";
+  return s.str();
+}
+
+/// Segments of a piece closed by its waterline lid: segment i joins point i and i+1, the last one (index n-1)
+/// is the lid from the port waterline point back to the starboard one.
+std::pair<Vector2d, Vector2d> closed_segment(const std::vector<Vector2d>& P, std::size_t i) {
+  return {P[i], P[(i + 1) % P.size()]};
+}
+
+/// True if two non-adjacent segments of the closed polygon P (closed_segment) intersect or touch, by the
+/// y-overlap sweep (geometry/segment_sweep.h); the caller then names the first pair by the full loop.
+/// @param[in] P    polygon points (contour and its closing lid).
+/// @param[in] tol  touching tolerance.
+/// @return whether any such pair exists.
+bool any_non_adjacent_intersection(const std::vector<Vector2d>& P, double tol) {
+  const std::size_t ns = P.size();
+  return any_segment_pair(P, ns, tol, [&](std::size_t a, std::size_t b) {
+    if (b == a + 1 || (a == 0 && b == ns - 1)) return false;  // adjacent (the fold-back test handles those)
+    const auto [p0, p1] = closed_segment(P, a);
+    const auto [q0, q1] = closed_segment(P, b);
+    return segments_intersect(p0, p1, q0, q1, tol);
+  });
+}
+
+// ------------------------------------------------------------------------------------------------------
+// Discretisation
+
+/// Panels of all pieces plus, per piece, the node and normal arrays the Green integrator takes.
+/// Frequency-independent; the interior waterline points (whose number may depend on K) come from lid_points.
+struct Discretisation {
+  std::vector<Panel> panels;                   ///< all pieces, in order
+  std::vector<std::vector<Vector2d>> nodes;    ///< per piece (waterline ends snapped to z = 0)
+  std::vector<std::vector<Vector2d>> normals;  ///< per piece, per panel
+  std::vector<int> first_panel;                ///< per piece, index of its first panel in `panels`
+  std::vector<double> wl_start, wl_beam;       ///< per piece, waterline [y_s, y_s + beam]
+  std::vector<bool> closed;                    ///< per piece, fully submerged closed contour
+};
+
+/// Builds Frank's straight panels (one per pair of consecutive offset points).
+/// @param[in] g  validated geometry.
+/// @return the discretisation.
+Discretisation discretise(const SectionGeometry& g) {
+  Discretisation d;
+  for (const SectionContour& piece : g.pieces) {
+    std::vector<Vector2d> P = piece.points;
+    if (piece.closed) {
+      P.push_back(P.front());  // the closing panel: the node polyline ends where it starts
+    } else {
+      P.front().y() = 0.0;  // validated to be within 1e-9 size of z = 0: make it exact
+      P.back().y() = 0.0;
+    }
+    d.first_panel.push_back(static_cast<int>(d.panels.size()));
+    std::vector<Vector2d> normals;
+    for (std::size_t i = 0; i + 1 < P.size(); ++i) {
+      Panel p;
+      p.start = P[i];
+      p.end = P[i + 1];
+      p.midpoint = 0.5 * (P[i] + P[i + 1]);
+      const Vector2d t = P[i + 1] - P[i];
+      p.length = t.norm();
+      p.normal = Vector2d(t.y(), -t.x()) / p.length;  // right of travel: out of the body for starboard->port
+      normals.push_back(p.normal);
+      d.panels.push_back(p);
+    }
+    const double ys = std::min(P.front().x(), P.back().x()), ye = std::max(P.front().x(), P.back().x());
+    d.wl_start.push_back(ys);
+    d.wl_beam.push_back(piece.closed ? 0.0 : ye - ys);
+    d.closed.push_back(piece.closed);
+    d.nodes.push_back(P);
+    d.normals.push_back(normals);
+  }
+  return d;
+}
+
+/// Number of interior waterline points of piece pc at wave number K (0 if the removal is off).
+/// @param[in] d    discretisation.
+/// @param[in] pc   piece index.
+/// @param[in] K    wave number (for the automatic count).
+/// @param[in] opt  options (removal switch, point count).
+/// @return M.
+int lid_count(const Discretisation& d, std::size_t pc, double K, const BemOptions& opt) {
+  if (!opt.remove_irregular_frequencies || d.closed[pc]) return 0;
+  int M = opt.interior_points;
+  if (M < 0) M = std::clamp(static_cast<int>(std::lround(4.0 * K * d.wl_beam[pc] / kPi)), 4, 20);
+  return M;
+}
+
+/// Interior waterline points of piece pc: the midpoints of M equal parts of its waterline [y_s, y_e], so
+/// that none coincides with a waterline end (where the body panel meets z = 0) and they are symmetric for a
+/// symmetric section.
+/// @param[in] d   discretisation.
+/// @param[in] pc  piece index.
+/// @param[in] M   number of points.
+/// @return the points.
+std::vector<Vector2d> lid_points(const Discretisation& d, std::size_t pc, int M) {
+  std::vector<Vector2d> lid;
+  const double ys = d.wl_start[pc], beam = d.wl_beam[pc];
+  for (int i = 0; i < M; ++i) lid.emplace_back(ys + (i + 0.5) * beam / M, 0.0);
+  return lid;
+}
+
+/// Roll normal n_4 = (y - y_c) n_z - (z - z_c) n_y (theory-notes §2.1) at a point.
+inline double roll_normal(const Vector2d& q, const Vector2d& n, const Vector2d& axis) {
+  return (q.x() - axis.x()) * n.y() - (q.y() - axis.y()) * n.x();
+}
+
+/// Exact moments of the incident-wave exponential e^{K zeta + i s K xi} over every panel, s = +1 and -1:
+/// used for the diffraction normal velocity, the Froude-Krylov force and the Kochin functions.
+struct PanelMoments {
+  cd I0[2], I1[2];  ///< index 0: s = +1 (e^{+iK xi}), index 1: s = -1
+};
+
+/// @param[in] panels  the panels.
+/// @param[in] K       wave number.
+/// @param[in] isa     resolved instruction set (detail::complex_exp).
+/// @return the moments of every panel.
+std::vector<PanelMoments> panel_moments(const std::vector<Panel>& panels, double K, KernelIsa isa) {
+  const std::size_t n = panels.size();
+  // e^{K zeta + i K xi} at both ends of every panel in one detail::complex_exp call
+  std::vector<double> buf(8 * n);
+  double *a = buf.data(), *b = a + 2 * n, *re = b + 2 * n, *im = re + 2 * n;
+  for (std::size_t i = 0; i < n; ++i) {
+    a[i] = K * panels[i].start.y();
+    b[i] = K * panels[i].start.x();
+    a[n + i] = K * panels[i].end.y();
+    b[n + i] = K * panels[i].end.x();
+  }
+  detail::complex_exp(static_cast<int>(2 * n), a, b, re, im, isa);
+  std::vector<PanelMoments> m(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Panel& p = panels[i];
+    const Vector2d d = p.end - p.start;
+    detail::exp_moments_from_ends(cd(re[i], im[i]), cd(re[n + i], im[n + i]), cd(K * d.y(), K * d.x()), p.length, m[i].I0[0],
+                                  m[i].I1[0]);
+    // s = -1: the exponent is the conjugate, and so are its moments (L is real)
+    m[i].I0[1] = std::conj(m[i].I0[0]);
+    m[i].I1[1] = std::conj(m[i].I1[0]);
+  }
+  return m;
+}
+
+/// Index into PanelMoments for wave direction s = +1 / -1.
+inline int moment_index(double s) { return s > 0.0 ? 0 : 1; }
+
+using detail::SplitCols;
+using detail::SplitRows;
+
+/// Number of right-hand sides: 3 radiation modes, then diffraction towards +y and towards -y.
+constexpr int kRad = 3;
+
+/// Everything computed at one frequency, internal e^{-i omega t} convention.
+struct InternalSolution {
+  const Discretisation* disc = nullptr;
+  std::vector<Vector2d> lid;  ///< interior waterline points used
+  double K = 0.0;
+  Eigen::MatrixXd normal_velocity;    ///< N x 3, n_j at midpoints
+  Eigen::MatrixXcd phi;               ///< N x (3 + number of diffraction problems)
+  std::vector<PanelMoments> moments;  ///< exact panel integrals of e^{K zeta +/- i K xi}
+  std::vector<int> directions;        ///< direction of each diffraction column
+};
+
+}  // namespace
+
+// ------------------------------------------------------------------------------------------------------
+// SectionSolver: geometry-only (frequency-independent) data cached per section
+
+/// Geometry stage (detail::geometry_row) of a set of field points against every piece.
+struct RowBlock {
+  std::vector<Vector2d> points;
+  int node_stride = 0, panel_stride = 0;    ///< total nodes, total panels
+  std::vector<double> half_log_r3, arg_mZ;  ///< rows x nodes
+  std::vector<double> sg, dg;               ///< rows x panels
+};
+
+struct SectionSolver::Impl {
+  BemOptions opt;
+  Discretisation disc;
+  std::vector<detail::PolylineFrames> frames;  ///< per piece
+  std::vector<int> node_offset;                ///< per piece, first node in the row arrays
+  int total_nodes = 0;
+  RowBlock body;                                        ///< panel midpoints (self panels set)
+  std::map<std::pair<std::size_t, int>, RowBlock> lid;  ///< (piece, M) -> lid rows of that piece
+  detail::SplitRows scratch_A, scratch_S;               ///< influence matrices of the last solve (reused storage)
+
+  /// Fills the geometry stage of `points`; row r is the midpoint of panel self[r] (global index) or -1.
+  RowBlock make_rows(std::vector<Vector2d> points, const std::vector<int>& self) const {
+    RowBlock b;
+    b.points = std::move(points);
+    b.node_stride = total_nodes;
+    b.panel_stride = static_cast<int>(disc.panels.size());
+    const std::size_t R = b.points.size();
+    b.half_log_r3.resize(R * b.node_stride);
+    b.arg_mZ.resize(R * b.node_stride);
+    b.sg.resize(R * b.panel_stride);
+    b.dg.resize(R * b.panel_stride);
+    for (std::size_t r = 0; r < R; ++r) {
+      for (std::size_t pc = 0; pc < frames.size(); ++pc) {
+        const int j0 = disc.first_panel[pc];
+        const int sp = (self[r] >= j0 && self[r] < j0 + frames[pc].panel_count()) ? self[r] - j0 : -1;
+        const std::size_t no = r * b.node_stride + node_offset[pc], po = r * b.panel_stride + j0;
+        detail::geometry_row(frames[pc], b.points[r], sp, &b.half_log_r3[no], &b.arg_mZ[no], &b.sg[po], &b.dg[po]);
+      }
+    }
+    return b;
+  }
+
+  /// @return the cached lid rows of piece pc with M points (computed on first use).
+  const RowBlock& lid_rows(std::size_t pc, int M) {
+    const auto key = std::make_pair(pc, M);
+    auto it = lid.find(key);
+    if (it == lid.end()) {
+      it = lid.emplace(key, make_rows(lid_points(disc, pc, M), std::vector<int>(M, -1))).first;
+    }
+    return it->second;
+  }
+
+  InternalSolution solve(double omega, const std::vector<int>& directions);
+};
+
+namespace {
+
+/// Wave stage of a row block into rows [row0, row0 + rows) of A (double layer) and S (single layer).
+void wave_rows(const SectionSolver::Impl& s, const RowBlock& b, const std::vector<detail::PolylineWave>& waves, int row0,
+               SplitRows& A, SplitRows& S) {
+  for (std::size_t r = 0; r < b.points.size(); ++r) {
+    const int i = row0 + static_cast<int>(r);
+    for (std::size_t pc = 0; pc < s.frames.size(); ++pc) {
+      const int j0 = s.disc.first_panel[pc];
+      const std::size_t no = r * b.node_stride + s.node_offset[pc], po = r * b.panel_stride + j0;
+      detail::wave_row(s.frames[pc], waves[pc], b.points[r], &b.half_log_r3[no], &b.arg_mZ[no], &b.sg[po], &b.dg[po],
+                       S.row_re(i) + j0, S.row_im(i) + j0, A.row_re(i) + j0, A.row_im(i) + j0);
+    }
+  }
+}
+
+}  // namespace
+
+/// Assembles the influence matrices and solves all problems at once.
+/// Rows: N body collocation points (c = pi) then the lid points (c = 0); columns: panels.
+/// A_ij = c_i delta_ij + int_j dG/dn_q ds,  B = S V with S_ij = int_j G ds (both in closed form).
+/// With lid rows the (N+M) x N system is solved in the least-squares sense through the normal equations
+/// A^H A phi = A^H B (Cholesky; A is well conditioned once the lid rows are in, as in Kashiwagi's code;
+/// checked against ColPivHouseholderQR at an irregular frequency in the tests), without them by LU.
+/// @param[in] omega       frequency.
+/// @param[in] directions  diffraction problems to add (+1 / -1), possibly none.
+/// @return the internal solution.
+InternalSolution SectionSolver::Impl::solve(double omega, const std::vector<int>& directions) {
+  if (!std::isfinite(omega) || omega <= 0.0) {
+    throw std::invalid_argument("section_bem: omega must be finite and > 0, got " + std::to_string(omega));
+  }
+  if (!std::isfinite(opt.g_m_s2) || opt.g_m_s2 <= 0.0 || !std::isfinite(opt.rho_kg_m3) || opt.rho_kg_m3 <= 0.0) {
+    throw std::invalid_argument("section_bem: rho and g must be finite and > 0");
+  }
+  for (int dir : directions) {
+    if (dir != 1 && dir != -1) throw std::invalid_argument("section_bem: direction must be +1 or -1");
+  }
+  InternalSolution sol;
+  sol.K = wave_number(omega, opt);
+  const double K = sol.K;
+  sol.disc = &disc;
+  sol.directions = directions;
+  const Discretisation& d = disc;
+  std::vector<const RowBlock*> lid_blocks;
+  for (std::size_t pc = 0; pc < d.nodes.size(); ++pc) {
+    const int Mp = lid_count(d, pc, K, opt);
+    if (Mp > 0) {
+      lid_blocks.push_back(&lid_rows(pc, Mp));
+      sol.lid.insert(sol.lid.end(), lid_blocks.back()->points.begin(), lid_blocks.back()->points.end());
+    }
+  }
+  const int N = static_cast<int>(d.panels.size());
+  const int M = static_cast<int>(sol.lid.size());
+  const int nrhs = kRad + static_cast<int>(directions.size());
+
+  // Normal velocities: radiation n_j at midpoints (exact panel averages: n is constant on a panel and n_4 is
+  // linear); diffraction -d(phi_0)/dn averaged exactly over each panel, with phi_0 = -i (g/omega)
+  // e^{Kz + i s K y} (theory-notes §2.5), so d(phi_0)/dn = K (n_z + i s n_y) phi_0.
+  sol.moments = panel_moments(d.panels, K, frames.front().isa);
+  sol.normal_velocity.resize(N, 3);
+  SplitCols Vn;
+  Vn.resize(N, nrhs);
+  for (int j = 0; j < N; ++j) {
+    const Panel& p = d.panels[j];
+    sol.normal_velocity(j, 0) = p.normal.x();
+    sol.normal_velocity(j, 1) = p.normal.y();
+    sol.normal_velocity(j, 2) = roll_normal(p.midpoint, p.normal, opt.roll_axis_m);
+    for (int c = 0; c < kRad; ++c) Vn.col_re(c)[j] = sol.normal_velocity(j, c);
+    for (std::size_t k = 0; k < directions.size(); ++k) {
+      const double s = directions[k];
+      // Panel average of -d(phi_0)/dn (exact integral of the exponential over the straight panel).
+      const cd phi0_mean = -kI * (opt.g_m_s2 / omega) * sol.moments[j].I0[moment_index(s)] / p.length;
+      const cd v = -K * cd(p.normal.y(), s * p.normal.x()) * phi0_mean;
+      Vn.col_re(kRad + static_cast<int>(k))[j] = v.real();
+      Vn.col_im(kRad + static_cast<int>(k))[j] = v.imag();
+    }
+  }
+
+  // Influence coefficients: the cached geometry stage plus the wave stage, one field point (row) at a time;
+  // E1 is evaluated once per (row, node).
+  std::vector<detail::PolylineWave> waves;
+  waves.reserve(frames.size());
+  for (const auto& f : frames) waves.push_back(detail::make_wave(f, K));
+  // Every entry is written below (each row, every piece's panels): the solver's scratch is reused.
+  SplitRows& A = scratch_A;
+  SplitRows& S = scratch_S;
+  A.reshape_for_overwrite(N + M, N);
+  S.reshape_for_overwrite(N + M, N);
+  wave_rows(*this, body, waves, 0, A, S);
+  int row0 = N;
+  for (const RowBlock* b : lid_blocks) {
+    wave_rows(*this, *b, waves, row0, A, S);
+    row0 += static_cast<int>(b->points.size());
+  }
+  for (int i = 0; i < N; ++i) A.row_re(i)[i] += kPi;
+  SplitCols B;
+  const KernelIsa isa = frames.front().isa;
+  detail::times(S, Vn, kRad, B, isa);
+
+  sol.phi.resize(N, nrhs);
+  if (M > 0 && !opt.least_squares_by_qr) {
+    std::vector<double> Gr, Gi, inv_diag(N);
+    detail::normal_matrix(A, Gr, Gi, isa);
+    SplitCols X;
+    detail::adjoint_times(A, B, X, isa);
+    detail::cholesky_in_place(N, Gr.data(), Gi.data(), inv_diag.data(), isa);
+    detail::cholesky_solve(N, Gr.data(), Gi.data(), inv_diag.data(), X, isa);
+    for (int c = 0; c < nrhs; ++c) {
+      for (int j = 0; j < N; ++j) sol.phi(j, c) = cd(X.col_re(c)[j], X.col_im(c)[j]);
+    }
+  } else {
+    Eigen::MatrixXcd Be(N + M, nrhs);
+    for (int c = 0; c < nrhs; ++c) {
+      for (int i = 0; i < N + M; ++i) Be(i, c) = cd(B.col_re(c)[i], B.col_im(c)[i]);
+    }
+    const Eigen::MatrixXcd Ae = A.to_eigen();
+    if (M > 0) {
+      sol.phi = Ae.colPivHouseholderQr().solve(Be);
+    } else {
+      sol.phi = Ae.partialPivLu().solve(Be);
+    }
+  }
+  return sol;
+}
+
+namespace {
+
+/// Radiation post-processing in the internal convention, then conjugation to the API convention.
+/// T_kj = -int phi_j n_k ds, a_kj = rho Re T_kj, b_kj = rho omega Im T_kj (theory-notes §2.5);
+/// H_j^{+/-} = int (n_j - phi_j d/dn) e^{K zeta -/+ i K y} ds (theory-notes §2.5), with the exact panel
+/// integral of the exponential and n_j, phi_j constant per panel.
+/// @param[in] sol    internal solution.
+/// @param[in] omega  frequency.
+/// @param[in] opt    options.
+/// @return the API radiation solution.
+RadiationSolution radiation_result(const InternalSolution& sol, double omega, const BemOptions& opt) {
+  const Discretisation& d = *sol.disc;
+  const int N = static_cast<int>(d.panels.size());
+  const double K = sol.K;
+  RadiationSolution r;
+  r.omega_rad_s = omega;
+  r.wave_number_1_m = K;
+  r.panels = d.panels;
+  r.interior_points = sol.lid;
+  r.normal_velocity = sol.normal_velocity;
+  r.potential = sol.phi.leftCols(kRad).conjugate();
+  Eigen::Matrix3cd T = Eigen::Matrix3cd::Zero();
+  Eigen::Vector3cd Hp = Eigen::Vector3cd::Zero(), Hm = Eigen::Vector3cd::Zero();
+  for (int i = 0; i < N; ++i) {
+    const Panel& p = d.panels[i];
+    for (int k = 0; k < 3; ++k) {
+      for (int j = 0; j < 3; ++j) T(k, j) -= sol.phi(i, j) * sol.normal_velocity(i, k) * p.length;
+    }
+    for (int sgn = -1; sgn <= 1; sgn += 2) {  // sgn = -1: H^+ (e^{-iKy}), +1: H^- (e^{+iKy})
+      const cd I0 = sol.moments[i].I0[moment_index(sgn)];
+      const cd dn = K * cd(p.normal.y(), sgn * p.normal.x());  // d/dn e^{K zeta + i sgn K xi} / e^{...}
+      for (int j = 0; j < 3; ++j) {
+        const cd h = (sol.normal_velocity(i, j) - sol.phi(i, j) * dn) * I0;
+        (sgn < 0 ? Hp : Hm)(j) += h;
+      }
+    }
+  }
+  r.added_mass = opt.rho_kg_m3 * T.real();
+  r.damping = opt.rho_kg_m3 * omega * T.imag();
+  r.kochin_plus = Hp.conjugate();
+  r.kochin_minus = Hm.conjugate();
+  r.wave_amplitude_plus = K * Hp.cwiseAbs();
+  r.wave_amplitude_minus = K * Hm.cwiseAbs();
+  return r;
+}
+
+/// Excitation for diffraction column `col` (internal), conjugated to the API convention.
+/// X_k = -i omega rho int (phi_0 + phi_7) n_k ds (theory-notes §2.5): Froude-Krylov with phi_0 integrated
+/// exactly over each panel (n_4 is linear along a panel: n_4(s) = n_4(start) - s), diffraction with the
+/// panel-constant phi_7.
+/// @param[in] sol    internal solution.
+/// @param[in] col    column of sol.phi.
+/// @param[in] dir    wave direction of that column.
+/// @param[in] omega  frequency.
+/// @param[in] opt    options.
+/// @return the excitation.
+SectionExcitation excitation_result(const InternalSolution& sol, int col, int dir, double omega, const BemOptions& opt) {
+  const Discretisation& d = *sol.disc;
+  const int N = static_cast<int>(d.panels.size());
+  const cd pref = -kI * omega * opt.rho_kg_m3;
+  const cd phi0_amp = -kI * (opt.g_m_s2 / omega);
+  Eigen::Vector3cd fk = Eigen::Vector3cd::Zero(), dif = Eigen::Vector3cd::Zero();
+  for (int i = 0; i < N; ++i) {
+    const Panel& p = d.panels[i];
+    const cd I0 = sol.moments[i].I0[moment_index(dir)], I1 = sol.moments[i].I1[moment_index(dir)];
+    const double n4a = roll_normal(p.start, p.normal, opt.roll_axis_m);
+    fk(0) += phi0_amp * p.normal.x() * I0;
+    fk(1) += phi0_amp * p.normal.y() * I0;
+    fk(2) += phi0_amp * (n4a * I0 - I1);
+    for (int k = 0; k < 3; ++k) dif(k) += sol.phi(i, col) * sol.normal_velocity(i, k) * p.length;
+  }
+  SectionExcitation e;
+  e.froude_krylov = (pref * fk).conjugate();
+  e.diffraction = (pref * dif).conjugate();
+  e.total = e.froude_krylov + e.diffraction;
+  return e;
+}
+
+}  // namespace
+
+void validate_section(const SectionGeometry& g) {
+  if (g.pieces.empty()) fail("the section has no wetted pieces");
+  for (std::size_t pc = 0; pc < g.pieces.size(); ++pc) {
+    const auto& P = g.pieces[pc].points;
+    if (P.size() < 4) {
+      fail("piece " + std::to_string(pc) + " has " + std::to_string(P.size()) + " points; at least 4 are needed");
+    }
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      if (!std::isfinite(P[i].x()) || !std::isfinite(P[i].y())) {
+        fail("piece " + std::to_string(pc) + ", point " + std::to_string(i) + ": non-finite coordinate " + pt(P[i]));
+      }
+    }
+  }
+  double ymin = 1e300, ymax = -1e300, zmin = 1e300, zmax = -1e300;
+  for (const auto& piece : g.pieces) {
+    for (const auto& p : piece.points) {
+      ymin = std::min(ymin, p.x());
+      ymax = std::max(ymax, p.x());
+      zmin = std::min(zmin, p.y());
+      zmax = std::max(zmax, p.y());
+    }
+  }
+  const double size = std::max(ymax - ymin, zmax - zmin);
+  if (!(size > 0.0)) fail("all points coincide");
+  const double tol = 1e-9 * size;
+  for (std::size_t pc = 0; pc < g.pieces.size(); ++pc) {
+    const auto& P = g.pieces[pc].points;
+    const std::string where = "piece " + std::to_string(pc);
+    const bool closed = g.pieces[pc].closed;
+    for (std::size_t i : {std::size_t(0), P.size() - 1}) {
+      if (closed) break;
+      if (std::abs(P[i].y()) > tol) {
+        fail(where + ", point " + std::to_string(i) + (i == 0 ? " (first, starboard waterline)" : " (last, port waterline)") +
+             " is " + pt(P[i]) + ": it must lie on the waterline z = 0 (tolerance " + std::to_string(tol) + " m)");
+      }
+    }
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      if (P[i].y() > tol) {
+        fail(where + ", point " + std::to_string(i) + " is " + pt(P[i]) + ": above the waterline; z must be <= 0");
+      }
+      if (closed && P[i].y() > -tol) {
+        fail(where + ", point " + std::to_string(i) + " is " + pt(P[i]) +
+             ": a submerged (closed) piece must lie below the waterline; a piece that reaches z = 0 is a waterline piece");
+      }
+    }
+    for (std::size_t i = 0; i + 1 < P.size(); ++i) {
+      if ((P[i + 1] - P[i]).norm() <= tol) {
+        fail(where + ", points " + std::to_string(i) + " and " + std::to_string(i + 1) + " coincide at " + pt(P[i]) +
+             ": consecutive points must be distinct");
+      }
+    }
+    // Self-intersection of the closed polygon (contour + waterline lid): non-adjacent segments must not meet,
+    // adjacent ones must not fold back onto each other.
+    const std::size_t ns = P.size();  // number of closed segments
+    const bool crossing = any_non_adjacent_intersection(P, tol);
+    for (std::size_t i = 0; i < ns; ++i) {
+      const auto [a, b] = closed_segment(P, i);
+      const auto [c, dd] = closed_segment(P, (i + 1) % ns);
+      const Vector2d u = b - a, v = dd - c;
+      if (std::abs(u.x() * v.y() - u.y() * v.x()) <= 1e-12 * u.norm() * v.norm() && u.dot(v) < 0.0) {
+        fail(where + ": the contour folds back on itself at point " + std::to_string((i + 1) % ns) + " " + pt(b));
+      }
+      for (std::size_t j = i + 2; crossing && j < ns; ++j) {  // only to name the first pair
+        if (i == 0 && j == ns - 1) continue;  // adjacent through the closing lid
+        const auto [e, f] = closed_segment(P, j);
+        if (segments_intersect(a, b, e, f, tol)) {
+          const bool lid = (j == ns - 1) && !closed;
+          fail(where + ": self-intersecting contour: segment " + std::to_string(i) + " " + pt(a) + "-" + pt(b) +
+               (lid ? " touches or crosses the waterline z = 0 between the waterline points (split the contour "
+                      "into separate pieces)"
+                    : " meets segment " + std::to_string(j) + " " + pt(e) + "-" + pt(f)));
+        }
+      }
+    }
+    // Orientation (checked after self-intersection, so the polygon is simple): contour + lid must be
+    // counter-clockwise in (y, z) (starboard, down round the keel, up to port, back along the waterline),
+    // so that right-of-travel normals point into the fluid.
+    double area2 = 0.0;
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      const auto [a, b] = closed_segment(P, i);
+      area2 += a.x() * b.y() - b.x() * a.y();
+    }
+    if (area2 <= 0.0 && closed) {
+      fail(where + ": a submerged piece must run counter-clockwise in (y, z) (y to port to the right, z up)");
+    }
+    if (area2 <= 0.0) {
+      fail(where +
+           ": the contour runs from port to starboard (or encloses no area); points must be ordered "
+           "from the starboard waterline point (smaller y) round the keel to the port waterline point");
+    }
+  }
+  for (std::size_t p1 = 0; p1 < g.pieces.size(); ++p1) {
+    for (std::size_t p2 = p1 + 1; p2 < g.pieces.size(); ++p2) {
+      const auto& P = g.pieces[p1].points;
+      const auto& Q = g.pieces[p2].points;
+      for (std::size_t i = 0; i < P.size(); ++i) {
+        for (std::size_t j = 0; j < Q.size(); ++j) {
+          const auto [a, b] = closed_segment(P, i);
+          const auto [c, dd] = closed_segment(Q, j);
+          if (segments_intersect(a, b, c, dd, tol)) {
+            fail("pieces " + std::to_string(p1) + " and " + std::to_string(p2) + " intersect or touch (segment " +
+                 std::to_string(i) + " of piece " + std::to_string(p1) + " and segment " + std::to_string(j) + " of piece " +
+                 std::to_string(p2) + ")");
+          }
+        }
+      }
+    }
+  }
+}
+
+SectionSolver::SectionSolver(const SectionGeometry& g, const BemOptions& opt) : impl_(std::make_unique<Impl>()) {
+  validate_section(g);
+  Impl& s = *impl_;
+  s.opt = opt;
+  s.disc = discretise(g);
+  for (std::size_t pc = 0; pc < s.disc.nodes.size(); ++pc) {
+    s.node_offset.push_back(s.total_nodes);
+    s.total_nodes += static_cast<int>(s.disc.nodes[pc].size());
+    s.frames.push_back(detail::make_frames(s.disc.nodes[pc], s.disc.normals[pc], opt.kernels));
+  }
+  std::vector<Vector2d> mid;
+  std::vector<int> self;
+  for (std::size_t j = 0; j < s.disc.panels.size(); ++j) {
+    mid.push_back(s.disc.panels[j].midpoint);
+    self.push_back(static_cast<int>(j));
+  }
+  s.body = s.make_rows(std::move(mid), self);
+}
+
+SectionSolver::~SectionSolver() = default;
+SectionSolver::SectionSolver(SectionSolver&&) noexcept = default;
+SectionSolver& SectionSolver::operator=(SectionSolver&&) noexcept = default;
+
+const std::vector<Panel>& SectionSolver::panels() const { return impl_->disc.panels; }
+
+RadiationSolution SectionSolver::radiation(double omega_rad_s) {
+  const InternalSolution sol = impl_->solve(omega_rad_s, {});
+  return radiation_result(sol, omega_rad_s, impl_->opt);
+}
+
+SectionExcitation SectionSolver::diffraction(double omega_rad_s, int direction) {
+  const InternalSolution sol = impl_->solve(omega_rad_s, {direction});
+  return excitation_result(sol, kRad, direction, omega_rad_s, impl_->opt);
+}
+
+SectionHydrodynamics SectionSolver::solve(double omega_rad_s) {
+  const InternalSolution sol = impl_->solve(omega_rad_s, {1, -1});
+  SectionHydrodynamics h;
+  h.radiation = radiation_result(sol, omega_rad_s, impl_->opt);
+  h.excitation_plus = excitation_result(sol, kRad, 1, omega_rad_s, impl_->opt);
+  h.excitation_minus = excitation_result(sol, kRad + 1, -1, omega_rad_s, impl_->opt);
+  return h;
+}
+
+RadiationSolution solve_radiation(const SectionGeometry& g, double omega_rad_s, const BemOptions& opt) {
+  return SectionSolver(g, opt).radiation(omega_rad_s);
+}
+
+SectionExcitation solve_beam_diffraction(const SectionGeometry& g, double omega_rad_s, int direction, const BemOptions& opt) {
+  return SectionSolver(g, opt).diffraction(omega_rad_s, direction);
+}
+
+SectionHydrodynamics solve_section(const SectionGeometry& g, double omega_rad_s, const BemOptions& opt) {
+  return SectionSolver(g, opt).solve(omega_rad_s);
+}
+
+}  // namespace driftstrip

@@ -1,0 +1,174 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Close-fit panel method for the 2D radiation and beam-sea diffraction problems of one ship section in deep
+// water (strip-theory section hydrodynamics).
+//
+// Formulation (theory-notes §2.2 last bullet; Kashiwagi's NSM code, VelocityPotential.m):
+//   c(p) phi(p) + int_S phi dG/dn_q ds = int_S V_n G ds,   n out of the body INTO the fluid,
+// c = pi at panel midpoints, c = 0 at points on the interior waterline (irregular-frequency removal,
+// Ohmatsu 1975 / Haraguchi & Ohmatsu 1983 as in Kashiwagi's code). Discretisation after Frank (1967, NSRDC
+// Rep. 2375): straight panels between consecutive offset points, one constant unknown per panel, collocation
+// at the panel midpoints, over the FULL wetted contour (no symmetry assumed). G is the deep-water pulsating
+// source of green2d.h; every panel integral (log r1, log r3 and the E1 wave part, and their normal
+// derivatives) is done in closed form.
+//
+// TIME CONVENTIONS. Internally everything uses e^{-i omega t} as in theory-notes §2. At this API boundary
+// every complex result (potentials, Kochin functions, excitation) is CONJUGATED, so that the physical value
+// is Re(X e^{+i omega t}) (the STF 1970 / seakeeping convention). Real results (a, b, |A|) are unaffected.
+#pragma once
+
+#include "solver/section/kernel_isa.h"
+#include "solver/waves/waves.h"
+
+#include <Eigen/Core>
+
+#include <complex>
+#include <memory>
+#include <vector>
+
+namespace driftstrip {
+
+/// One wetted piece of a 2D section contour, (y, z) in metres, y to port, z up, z <= 0.
+/// Ordered from the starboard waterline point round the keel to the port waterline point;
+/// first and last points have z == 0.
+struct SectionContour {
+  std::vector<Eigen::Vector2d> points;
+  /// A fully submerged piece (a bulb cut clear of the surface, a sonar dome): a closed contour,
+  /// counter-clockwise in (y, z), first point not repeated, every point below z = 0. It gets no
+  /// interior waterline points (a submerged body has no irregular frequencies).
+  bool closed = false;
+};
+
+/// All wetted pieces of one station (usually one). Solved together in one system.
+struct SectionGeometry {
+  std::vector<SectionContour> pieces;
+};
+
+struct BemOptions : Fluid {
+  Eigen::Vector2d roll_axis_m{0.0, 0.0};  ///< (y, z) of the roll axis
+  bool remove_irregular_frequencies = true;
+  /// Interior waterline points PER PIECE; -1: automatic, M = clamp(round(4 K B / pi), 4, 20) with B the
+  /// waterline beam of the piece (about 4 points per half-wave of the highest interior mode below K).
+  /// The points are the midpoints of M equal parts of the waterline, so none lies on a waterline end.
+  /// Ignored when remove_irregular_frequencies is false.
+  int interior_points = -1;
+  /// Added: solve the lid-augmented least-squares system with Eigen::ColPivHouseholderQR instead of the
+  /// (faster) normal equations with Cholesky. For cross-checking; results agree to ~1e-10.
+  bool least_squares_by_qr = false;
+  /// Added: instruction set of the panel kernels (results agree to rounding, ~1e-13 relative; the tests
+  /// compare the two). kAutomatic: AVX2 + FMA where the CPU has them.
+  KernelIsa kernels = KernelIsa::kAutomatic;
+};
+
+/// One straight panel. normal points out of the body into the fluid: for the prescribed point order
+/// (starboard -> keel -> port) it is the tangent rotated by -90 deg, n = (t_z, -t_y).
+struct Panel {
+  Eigen::Vector2d start, end, midpoint, normal;
+  double length;
+};
+
+/// Radiation solution at one frequency. Modes 0 sway, 1 heave, 2 roll (about roll_axis).
+struct RadiationSolution {
+  double omega_rad_s;
+  double wave_number_1_m;  ///< K = omega^2/g
+  std::vector<Panel> panels;
+  /// phi_j at panel midpoints per unit velocity amplitude, time convention Re(phi e^{+i omega t})
+  /// (i.e. the CONJUGATE of the internal e^{-i omega t} solution).
+  Eigen::Matrix<std::complex<double>, Eigen::Dynamic, 3> potential;
+  Eigen::Matrix<double, Eigen::Dynamic, 3> normal_velocity;  ///< n_j at panel midpoints
+  Eigen::Matrix3d added_mass;  ///< a_jk per unit length (kg/m, kg, kg m); a_kj = rho Re T_kj, T_kj = -int phi_j n_k ds
+  Eigen::Matrix3d damping;     ///< b_jk per unit length; b_kj = rho omega Im T_kj (internal convention)
+  /// Kochin functions, API (e^{+i omega t}) convention: H_j^{+/-} = conj of theory-notes §2.5's
+  /// int_S (n_j - phi_j d/dn) e^{K zeta -/+ i K y} ds, i.e. H_j^{+/-} = int_S (n_j - phi_j d/dn) e^{K zeta +/- i K y} ds
+  /// with the API potential; far field phi_j -> +i H_j^{+/-} e^{K z -/+ i K y} for y -> +/-inf.
+  Eigen::Vector3cd kochin_plus, kochin_minus;
+  /// Abar_j^{+/-} = K |H_j^{+/-}|: radiated wave amplitude per unit motion amplitude, towards +y / -y.
+  Eigen::Vector3d wave_amplitude_plus, wave_amplitude_minus;
+  /// Added: the interior waterline points used for irregular-frequency removal (empty if off).
+  std::vector<Eigen::Vector2d> interior_points;
+};
+
+/// Solves the three radiation problems (sway, heave, roll) of one section at one frequency.
+/// @param[in] g            section geometry (validated with validate_section).
+/// @param[in] omega_rad_s  frequency (the encounter frequency in strip theory), > 0 and finite.
+/// @param[in] opt          fluid constants, roll axis and irregular-frequency options.
+/// @return panels, potentials, a, b, Kochin functions and radiated wave amplitudes (API convention).
+/// @throws std::invalid_argument for invalid geometry or omega.
+RadiationSolution solve_radiation(const SectionGeometry& g, double omega_rad_s, const BemOptions& opt);
+
+/// 2D beam-sea diffraction (incident wave travelling towards +y if direction=+1, -y if -1), per unit wave
+/// amplitude, complex amplitudes in Re(X e^{+i omega t}), phase relative to the wave crest at y=0.
+/// Components: sway force, heave force (N/m), roll moment about roll_axis (N m/m).
+struct SectionExcitation {
+  Eigen::Vector3cd froude_krylov, diffraction, total;
+};
+
+/// @param[in] g            section geometry.
+/// @param[in] omega_rad_s  wave frequency, > 0.
+/// @param[in] direction    +1: incident wave towards +y (coming from starboard), -1: towards -y.
+/// @param[in] opt          options.
+/// @return Froude-Krylov, diffraction and total exciting force per unit wave amplitude.
+/// @throws std::invalid_argument for invalid geometry, omega or direction.
+SectionExcitation solve_beam_diffraction(const SectionGeometry& g, double omega_rad_s, int direction, const BemOptions& opt);
+
+/// Added: radiation and both diffraction problems with ONE assembly and factorisation (the influence
+/// matrices do not depend on the right-hand side), for strip-theory loops.
+struct SectionHydrodynamics {
+  RadiationSolution radiation;
+  SectionExcitation excitation_plus;   ///< incident wave towards +y
+  SectionExcitation excitation_minus;  ///< incident wave towards -y
+};
+
+/// @param[in] g            section geometry.
+/// @param[in] omega_rad_s  frequency, > 0.
+/// @param[in] opt          options.
+/// @return radiation solution and the excitation for both beam-sea directions.
+SectionHydrodynamics solve_section(const SectionGeometry& g, double omega_rad_s, const BemOptions& opt);
+
+/// Added: solver for ONE section at many frequencies (strip-theory sweeps). The constructor validates the
+/// geometry, builds the panels and computes everything that depends on the geometry only: per (collocation
+/// point, node) log r1, log r3 and the polar angles, per (collocation point, panel) the closed-form log r1 /
+/// log r3 single- and double-layer integrals. Each call then adds only the frequency-dependent wave part and
+/// solves. The interior waterline points depend on K through their count M; their geometry rows are cached
+/// per (piece, M) on first use. Results are identical (bit for bit) to solve_radiation / solve_section /
+/// solve_beam_diffraction, which are implemented through this class.
+/// Not thread-safe (the lid cache is filled lazily); use one instance per thread.
+class SectionSolver {
+ public:
+  /// @param[in] g    section geometry (validated with validate_section).
+  /// @param[in] opt  fluid constants, roll axis and irregular-frequency options (copied).
+  /// @throws std::invalid_argument for invalid geometry.
+  SectionSolver(const SectionGeometry& g, const BemOptions& opt);
+  ~SectionSolver();
+  SectionSolver(SectionSolver&&) noexcept;
+  SectionSolver& operator=(SectionSolver&&) noexcept;
+  SectionSolver(const SectionSolver&) = delete;
+  SectionSolver& operator=(const SectionSolver&) = delete;
+
+  /// @param[in] omega_rad_s  frequency, > 0 and finite.
+  /// @return as solve_radiation(g, omega_rad_s, opt).
+  RadiationSolution radiation(double omega_rad_s);
+  /// @param[in] omega_rad_s  frequency, > 0.
+  /// @param[in] direction    +1 / -1.
+  /// @return as solve_beam_diffraction(g, omega_rad_s, direction, opt).
+  SectionExcitation diffraction(double omega_rad_s, int direction);
+  /// @param[in] omega_rad_s  frequency, > 0.
+  /// @return as solve_section(g, omega_rad_s, opt).
+  SectionHydrodynamics solve(double omega_rad_s);
+  /// @return the panels (as in RadiationSolution::panels).
+  const std::vector<Panel>& panels() const;
+
+  struct Impl;  ///< internal
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Validation of input geometry: throws std::invalid_argument with a clear message (which piece, which point,
+/// what was expected) for: no pieces, fewer than 4 points, repeated consecutive points, non-finite values,
+/// first/last point not on z=0 (tolerance 1e-9*size), points above z=0, self-intersecting contour (including
+/// a contour that touches the waterline between its ends or folds back on itself), contour run in the wrong
+/// direction (port to starboard, normals would point into the body), pieces that intersect each other.
+/// @param[in] g  geometry to check.
+void validate_section(const SectionGeometry& g);
+
+}  // namespace driftstrip
