@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 /// @file mesh_io.h
-/// Reading meshes of any format assimp knows (STL text and binary, OBJ, PLY, OFF, ...) and
-/// writing the few formats driftstrip produces.
+/// Reading meshes of any format assimp knows (STL text and binary, OBJ, PLY, OFF, ...), gzip-compressed
+/// or not. Writing: mesh_writers.h.
+#include "geometry/mesh_writers.h"
 #include "geometry/triangle_mesh.h"
 
 #include <string>
@@ -23,12 +24,5 @@ struct LoadedMesh {
 /// @throws InputError naming the file and what is wrong (missing, empty, unreadable, truncated,
 ///         no triangles, non-finite coordinates)
 LoadedMesh load_mesh(const std::string& path, const MeshFrame& frame = {});
-
-/// Mesh file formats driftstrip writes.
-enum class MeshFormat { StlBinary, StlAscii, Obj, Ply, Off };
-/// Format from a file name's ending (.stl is binary STL). @throws InputError for other endings.
-MeshFormat mesh_format_from_path(const std::string& path);
-/// The mesh as the bytes of a file of the given format (coordinates with 17 significant digits in text formats).
-std::string mesh_to_string(const TriangleMesh& mesh, MeshFormat format, const std::string& name = "driftstrip");
 
 }  // namespace driftstrip

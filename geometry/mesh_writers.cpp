@@ -6,7 +6,7 @@
 #include <iomanip>
 #include <sstream>
 
-#include "geometry/mesh_io.h"
+#include "geometry/mesh_writers.h"
 
 namespace driftstrip {
 

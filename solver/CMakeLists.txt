@@ -8,6 +8,8 @@ add_library(solver STATIC
   section/green2d.cpp
   section/section_bem.cpp
   section/section_panels.cpp
+  section/section_properties.cpp
+  section/kernel_isa.cpp
   motions/modes.cpp
   strip/strip.cpp
   strip/station_hydrostatics.cpp

@@ -167,29 +167,6 @@ namespace detail {
 double fast_atan2(double y, double x) { return atan2_cephes(y, x); }
 }  // namespace detail
 
-KernelIsa resolve_isa(KernelIsa requested) {
-  if (requested == KernelIsa::kScalar) return KernelIsa::kScalar;
-#ifdef DRIFTSTRIP_HAVE_AVX2_KERNELS
-  // Both requested and automatic run AVX2 only where the CPU has it (the kernels also use FMA).
-  static const bool cpu_has = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-  return cpu_has ? KernelIsa::kAvx2 : KernelIsa::kScalar;
-#else
-  return KernelIsa::kScalar;
-#endif
-}
-
-const char* isa_name(KernelIsa isa) {
-  switch (isa) {
-    case KernelIsa::kAutomatic:
-      return "automatic";
-    case KernelIsa::kScalar:
-      return "scalar";
-    case KernelIsa::kAvx2:
-      return "avx2";
-  }
-  return "unknown";
-}
-
 WaveNode wave_node(double V, double X) {
   const double eV = std::exp(-V);
   const cd exp_mZ(eV * std::cos(X), eV * std::sin(X));

@@ -81,7 +81,7 @@
 #include "solver/section/detail/panel_rows.h"
 #include "solver/section/kernel_isa.h"
 
-#include "solver/strip/station_hydrostatics.h"
+#include "solver/section/section_properties.h"
 
 #include <algorithm>
 #include <cmath>
