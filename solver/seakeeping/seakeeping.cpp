@@ -175,14 +175,7 @@ void SeakeepingSolver::interpolate(double w, std::vector<RadiationSolution>& out
     r.potential = wt[0] * g0.potential + wt[1] * g1.potential + wt[2] * g2.potential + wt[3] * g3.potential;
     r.kochin_plus = wt[0] * g0.kochin_plus + wt[1] * g1.kochin_plus + wt[2] * g2.kochin_plus + wt[3] * g3.kochin_plus;
     r.kochin_minus = wt[0] * g0.kochin_minus + wt[1] * g1.kochin_minus + wt[2] * g2.kochin_minus + wt[3] * g3.kochin_minus;
-    Eigen::Matrix3cd T = Eigen::Matrix3cd::Zero();
-    for (std::size_t p = 0; p < r.panels.size(); ++p)
-      for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j)
-          T(i, j) -= r.potential(static_cast<Eigen::Index>(p), j) * r.normal_velocity(static_cast<Eigen::Index>(p), i) *
-                     r.panels[p].length;
-    r.added_mass = p_.bem.rho_kg_m3 * T.real();
-    r.damping = -p_.bem.rho_kg_m3 * w * T.imag();
+    coefficients_from_potentials(r, p_.bem.rho_kg_m3, r.added_mass, r.damping);
     r.wave_amplitude_plus = r.wave_number_1_m * r.kochin_plus.cwiseAbs();
     r.wave_amplitude_minus = r.wave_number_1_m * r.kochin_minus.cwiseAbs();
   }

@@ -405,6 +405,16 @@ InternalSolution SectionSolver::Impl::solve(double omega, const std::vector<int>
   return sol;
 }
 
+void coefficients_from_potentials(const RadiationSolution& r, double rho, Eigen::Matrix3d& a, Eigen::Matrix3d& b) {
+  Eigen::Matrix3cd T = Eigen::Matrix3cd::Zero();
+  for (std::size_t p = 0; p < r.panels.size(); ++p)
+    for (int k = 0; k < 3; ++k)
+      for (int j = 0; j < 3; ++j)
+        T(k, j) -= r.potential(static_cast<Eigen::Index>(p), j) * r.normal_velocity(static_cast<Eigen::Index>(p), k) * r.panels[p].length;
+  a = rho * T.real();
+  b = -rho * r.omega_rad_s * T.imag();
+}
+
 namespace {
 
 /// Radiation post-processing in the internal convention, then conjugation to the API convention.
@@ -426,13 +436,10 @@ RadiationSolution radiation_result(const InternalSolution& sol, double omega, co
   r.interior_points = sol.lid;
   r.normal_velocity = sol.normal_velocity;
   r.potential = sol.phi.leftCols(kRad).conjugate();
-  Eigen::Matrix3cd T = Eigen::Matrix3cd::Zero();
+  coefficients_from_potentials(r, opt.rho_kg_m3, r.added_mass, r.damping);
   Eigen::Vector3cd Hp = Eigen::Vector3cd::Zero(), Hm = Eigen::Vector3cd::Zero();
   for (int i = 0; i < N; ++i) {
     const Panel& p = d.panels[i];
-    for (int k = 0; k < 3; ++k) {
-      for (int j = 0; j < 3; ++j) T(k, j) -= sol.phi(i, j) * sol.normal_velocity(i, k) * p.length;
-    }
     for (int sgn = -1; sgn <= 1; sgn += 2) {  // sgn = -1: H^+ (e^{-iKy}), +1: H^- (e^{+iKy})
       const cd I0 = sol.moments[i].I0[moment_index(sgn)];
       const cd dn = K * cd(p.normal.y(), sgn * p.normal.x());  // d/dn e^{K zeta + i sgn K xi} / e^{...}
@@ -442,8 +449,6 @@ RadiationSolution radiation_result(const InternalSolution& sol, double omega, co
       }
     }
   }
-  r.added_mass = opt.rho_kg_m3 * T.real();
-  r.damping = opt.rho_kg_m3 * omega * T.imag();
   r.kochin_plus = Hp.conjugate();
   r.kochin_minus = Hm.conjugate();
   r.wave_amplitude_plus = K * Hp.cwiseAbs();

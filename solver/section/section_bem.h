@@ -163,6 +163,14 @@ class SectionSolver {
   std::unique_ptr<Impl> impl_;
 };
 
+/// The 2D added mass and damping of a solution's potentials (API convention e^{+i omega t}):
+/// T_kj = -Int psi_j n_k dl, a_kj = rho Re T_kj, b_kj = -rho omega Im T_kj (docs/theory.md section 2). The one
+/// place this is computed: by the BEM, by the interpolation between frequencies, and to check a density.
+/// @param[in] r solution (panels, potential, normal_velocity, omega_rad_s)
+/// @param[in] rho_kg_m3 density
+/// @param[out] added_mass a (3 x 3) @param[out] damping b (3 x 3)
+void coefficients_from_potentials(const RadiationSolution& r, double rho_kg_m3, Eigen::Matrix3d& added_mass, Eigen::Matrix3d& damping);
+
 /// Validation of input geometry: throws std::invalid_argument with a clear message (which piece, which point,
 /// what was expected) for: no pieces, fewer than 4 points, repeated consecutive points, non-finite values,
 /// first/last point not on z=0 (tolerance 1e-9*size), points above z=0, self-intersecting contour (including

@@ -230,14 +230,10 @@ Eigen::Matrix3d roll_shift_matrix(const Eigen::Vector2d& axis) {
 /// @param[in] s section solution @param[in] rho density of the strip options
 /// @throws std::invalid_argument on mismatch (relative 1e-8)
 void check_coefficients_match_potentials(const RadiationSolution& s, double rho) {
-  Eigen::Matrix3cd integral = Eigen::Matrix3cd::Zero();
-  for (std::size_t p = 0; p < s.panels.size(); ++p) {
-    const Eigen::Index i = static_cast<Eigen::Index>(p);
-    for (int k = 0; k < 3; ++k)
-      for (int j = 0; j < 3; ++j) integral(k, j) += s.potential(i, j) * s.normal_velocity(i, k) * s.panels[p].length;
-  }
-  const double w = s.omega_rad_s;
-  const Eigen::Matrix3cd from_potentials = -rho * w * w * integral;  // = omega^2 a - i omega b
+  Eigen::Matrix3d a, b;
+  coefficients_from_potentials(s, rho, a, b);
+  const double w = s.omega_rad_s;  // compare the impedances omega^2 a - i omega b
+  const Eigen::Matrix3cd from_potentials = (w * w) * a.cast<Complex>() - kI * w * b.cast<Complex>();
   const Eigen::Matrix3cd given = (w * w) * s.added_mass.cast<Complex>() - kI * w * s.damping.cast<Complex>();
   if ((from_potentials - given).norm() > 1e-8 * given.norm()) {
     std::ostringstream os;
