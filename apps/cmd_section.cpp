@@ -117,24 +117,14 @@ int run_section(const SectionArgs& a) {
         // beam seas: the exact 2D diffraction problem
         e = solve_beam_diffraction(geom, w, std::abs(hm - 90) < 1e-9 ? +1 : -1, opt);
       } else {
-        // oblique seas: STF's sectional f_j + h_j per unit length at x = 0, zero speed (strip.cpp)
-        // (the strip sum takes at least two stations: two half-metre strips at x = -+1e-9 m, whose
-        // phase difference k 2e-9 is far below round-off of the result)
-        StripStation st;
-        st.geometry = geom;
-        st.weight_m = 0.5;
-        std::vector<StripStation> strips(2, st);
-        strips[0].x_m = -1e-9;
-        strips[1].x_m = 1e-9;
+        // oblique seas: STF's sectional f_j + h_j per unit length at x = 0, zero speed (strip.h)
         StripOptions so;
         so.rho_kg_m3 = a.rho;
         so.g_m_s2 = a.g;
-        const WaveExcitation f = strip_excitation(strips, {r, r}, make_wave_condition(w, 0.0, hm * M_PI / 180.0, a.g), so);
-        for (int j = 0; j < 3; ++j) {
-          e.froude_krylov(j) = f.froude_krylov(j);
-          e.diffraction(j) = f.diffraction(j);
-          e.total(j) = f.total(j);
-        }
+        const SectionalExcitation f = sectional_excitation(geom, r, make_wave_condition(w, 0.0, hm * M_PI / 180.0, a.g), so);
+        e.froude_krylov = f.froude_krylov;
+        e.diffraction = f.diffraction;
+        e.total = f.total;
         // strip.cpp takes roll about the origin; move it to the roll axis: M_c = M_O - (y_c F_z - z_c F_y)
         auto shift = [&](Eigen::Vector3cd& v) { v(2) -= axis.x() * v(1) - axis.y() * v(0); };
         shift(e.froude_krylov);

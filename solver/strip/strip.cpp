@@ -244,6 +244,35 @@ void check_coefficients_match_potentials(const RadiationSolution& s, double rho)
   }
 }
 
+/// One station's per-frequency data: sectional t matrix with roll about the origin, the potentials.
+/// @param[in] x station @param[in] empty no wetted contour @param[in] contour its contour segments
+/// @param[in] sol its section solution @param[in] opt options
+PreparedSection prepare_section(double x, bool empty, const StationContour& contour, const RadiationSolution& sol,
+                                const StripOptions& opt) {
+  PreparedSection ps;
+  ps.x_m = x;
+  ps.contour = &contour;
+  ps.empty = empty;
+  if (empty) return ps;
+  if (sol.panels.empty() || sol.potential.rows() != static_cast<Eigen::Index>(sol.panels.size()) ||
+      sol.normal_velocity.rows() != sol.potential.rows())
+    throw std::invalid_argument("strip: section solution without panels/potentials for a nonempty section");
+  check_coefficients_match_potentials(sol, opt.rho_kg_m3);
+  const Eigen::Matrix3d p = roll_shift_matrix(roll_axis_of(sol));
+  ps.potential = &sol.potential;
+  ps.roll_shift = p;
+  Eigen::Matrix3d a = p * sol.added_mass * p.transpose();
+  Eigen::Matrix3d b = p * sol.damping * p.transpose();
+  if (opt.symmetrize_section_coefficients) {
+    a = (0.5 * (a + a.transpose())).eval();
+    b = (0.5 * (b + b.transpose())).eval();
+  }
+  const double w = sol.omega_rad_s;
+  ps.t = (w * w) * a.cast<Complex>() - kI * w * b.cast<Complex>();
+  ps.panels = &sol.panels;
+  return ps;
+}
+
 /// Check the section solutions against the hull's stations and build the per-frequency data.
 /// @param[in] h hull (StripHull) @param[in] sections solutions, one per station @param[in] opt options
 PreparedHull prepare(const StripHull::Impl& h, const std::vector<RadiationSolution>& sections, const StripOptions& opt) {
@@ -254,35 +283,15 @@ PreparedHull prepare(const StripHull::Impl& h, const std::vector<RadiationSoluti
   for (std::size_t i = 0; i < h.order.size(); ++i) {
     const StripStation& st = h.stations[h.order[i]];
     const RadiationSolution& sol = sections[h.order[i]];
-    PreparedSection ps;
-    ps.x_m = st.x_m;
-    ps.contour = &h.contours[i];
-    ps.empty = h.empty[i];
-    if (!ps.empty) {
-      if (sol.panels.empty() || sol.potential.rows() != static_cast<Eigen::Index>(sol.panels.size()) ||
-          sol.normal_velocity.rows() != sol.potential.rows())
-        throw std::invalid_argument("strip: section solution without panels/potentials for a nonempty section");
+    if (!h.empty[i]) {
       if (!have_frequency) {
         hull.omega_e_rad_s = sol.omega_rad_s;
         have_frequency = true;
       } else if (std::abs(sol.omega_rad_s - hull.omega_e_rad_s) > 1e-12 * hull.omega_e_rad_s) {
         throw std::invalid_argument("strip: section solutions at different frequencies");
       }
-      check_coefficients_match_potentials(sol, opt.rho_kg_m3);
-      const Eigen::Matrix3d p = roll_shift_matrix(roll_axis_of(sol));
-      ps.potential = &sol.potential;
-      ps.roll_shift = p;
-      Eigen::Matrix3d a = p * sol.added_mass * p.transpose();
-      Eigen::Matrix3d b = p * sol.damping * p.transpose();
-      if (opt.symmetrize_section_coefficients) {
-        a = (0.5 * (a + a.transpose())).eval();
-        b = (0.5 * (b + b.transpose())).eval();
-      }
-      const double w = sol.omega_rad_s;
-      ps.t = (w * w) * a.cast<Complex>() - kI * w * b.cast<Complex>();
-      ps.panels = &sol.panels;
     }
-    hull.sections.push_back(std::move(ps));
+    hull.sections.push_back(prepare_section(st.x_m, h.empty[i], h.contours[i], sol, opt));
   }
   if (!have_frequency) throw std::invalid_argument("strip: all sections are empty");
   if (!(hull.omega_e_rad_s > 0)) throw std::invalid_argument("strip: encounter frequency must be > 0");
@@ -456,6 +465,18 @@ StripCoefficients coefficients_of(const PreparedHull& hull, double speed_m_s) {
   return c;
 }
 
+/// The sectional wave force integrands of one station: (5) FK_b(x) = -rho g e^{-ikx cos chi} Int n_b
+/// e^{kz - iky sin chi} dl and (6) D_b(x) = -omega e^{-ikx cos chi} Int psi_b (i n_z + n_y sin chi) e^{kz - iky sin chi} dl.
+/// @param[in] s prepared station @param[in] k wave number @param[in] cos_chi, sin_chi of the heading
+/// @param[in] w0 wave frequency omega @param[in] rho density @param[in] g gravity
+/// @param[out] fk FK_b @param[out] d D_b (b = sway, heave, roll about the origin)
+void section_wave_forces(const PreparedSection& s, double k, double cos_chi, double sin_chi, double w0, double rho, double g,
+                         Eigen::Vector3cd& fk, Eigen::Vector3cd& d) {
+  const Complex phase = std::exp(Complex(0.0, -k * s.x_m * cos_chi));  // e^{-i k x cos chi}
+  fk = (-rho * g) * phase * froude_krylov_contour_integral(*s.contour, k, sin_chi);
+  d = (-w0) * phase * diffraction_contour_integral(s, k, sin_chi);
+}
+
 /// strip_excitation on prepared sections. @param[in] hull prepared sections @param[in] wave incident wave
 /// @param[in] opt options
 WaveExcitation excitation_of(const PreparedHull& hull, const WaveCondition& wave, const StripOptions& opt) {
@@ -473,11 +494,8 @@ WaveExcitation excitation_of(const PreparedHull& hull, const WaveCondition& wave
   for (std::size_t i = 0; i < hull.sections.size(); ++i) {
     const PreparedSection& s = hull.sections[i];
     if (s.empty) continue;
-    const Complex phase = std::exp(Complex(0.0, -k * s.x_m * cos_chi));  // e^{-i k x cos chi}
-    // (5) FK_b(x) = -rho g e^{-ikx cos chi} Int n_b e^{kz - iky sin chi} dl
-    const Eigen::Vector3cd fk = (-rho * g) * phase * froude_krylov_contour_integral(*s.contour, k, sin_chi);
-    // (6) D_b(x) = -omega e^{-ikx cos chi} Int psi_b (i n_z + n_y sin chi) e^{kz - iky sin chi} dl
-    const Eigen::Vector3cd d = (-w0) * phase * diffraction_contour_integral(s, k, sin_chi);
+    Eigen::Vector3cd fk, d;
+    section_wave_forces(s, k, cos_chi, sin_chi, w0, rho, g, fk, d);
     if (i == 0) d_aft = d;
     for (Mode j : kAllModes) {
       const int b = base_mode(j);
@@ -543,6 +561,24 @@ StripCondition strip_condition(const StripHull& hull, const std::vector<Radiatio
                                const StripOptions& opt) {
   const PreparedHull prepared = prepare(hull.impl(), sections, opt);
   return {coefficients_of(prepared, wave.speed_m_s), excitation_of(prepared, wave, opt)};
+}
+
+SectionalExcitation sectional_excitation(const SectionGeometry& geometry, const RadiationSolution& solution, const WaveCondition& wave,
+                                         const StripOptions& opt) {
+  if (std::abs(solution.omega_rad_s - wave.omega_e_rad_s) > 1e-9 * wave.omega_e_rad_s)
+    throw std::invalid_argument("sectional_excitation: the section is solved at another frequency than omega_e");
+  const StationContour contour = station_contour(geometry);
+  const PreparedSection s = prepare_section(0.0, geometry_is_empty(geometry), contour, solution, opt);
+  SectionalExcitation e;
+  if (s.empty) return e;
+  Eigen::Vector3cd fk, d;
+  section_wave_forces(s, wave.wave_number_1_m, std::cos(wave.heading_rad), std::sin(wave.heading_rad), wave.omega_rad_s, opt.rho_kg_m3,
+                      opt.g_m_s2, fk, d);
+  e.froude_krylov = fk;
+  // the base modes at x = 0 have w_j = 1, mu_j = 0: rho (i omega_e w_j + U mu_j) D_b = rho i omega_e D_b
+  e.diffraction = opt.rho_kg_m3 * (kI * wave.omega_e_rad_s) * d;
+  e.total = e.froude_krylov + e.diffraction;
+  return e;
 }
 
 }  // namespace driftstrip

@@ -151,4 +151,16 @@ std::vector<double> trapezoid_weights(const std::vector<double>& x);
 /// @throws std::invalid_argument when the columns are not the sway/heave/roll normals of the panels
 Eigen::Vector2d roll_axis_of(const RadiationSolution& s);
 
+/// STF's sectional exciting force per unit length of one section at x = 0 (Froude-Krylov f_b and the
+/// diffraction h_b of Salvesen, Tuck & Faltinsen 1970; derivation (5), (6) above): sway, heave and roll about
+/// the origin, per unit wave amplitude. What the strip sum integrates along x, for one section alone
+/// (`driftstrip section --excitation-heading`).
+struct SectionalExcitation {
+  Eigen::Vector3cd froude_krylov = Eigen::Vector3cd::Zero(), diffraction = Eigen::Vector3cd::Zero(), total = Eigen::Vector3cd::Zero();
+};
+/// @param[in] geometry the section @param[in] solution its radiation solution at wave.omega_e_rad_s
+/// @param[in] wave incident wave (its speed enters only through omega_e) @param[in] opt density, gravity
+SectionalExcitation sectional_excitation(const SectionGeometry& geometry, const RadiationSolution& solution, const WaveCondition& wave,
+                                         const StripOptions& opt);
+
 }  // namespace driftstrip

@@ -338,6 +338,27 @@ Solved solve_case(const HullCase& c, double omega, double speed, double chi, dou
 /// seas the strip quantities are L times the 2D ones.
 std::vector<StripStation> prism(const SectionGeometry& g, double length) { return {{-0.5 * length, g}, {0.5 * length, g}}; }
 
+TEST(Strip, SectionalExcitationIsTheStripIntegrandPerUnitLength) {
+  // A prism of constant section in beam seas has no phase along x, so its strip exciting force is its length
+  // times the sectional force of one section (sway, heave, roll; zero speed): sectional_excitation is the strip
+  // sum's integrand, not a second formula. At an oblique heading the two stations add their phases e^{-+ikL cos chi/2}.
+  const double rho = 1025, w = 1.3, L = 2.0;
+  const SectionGeometry g = test::trapezoid_section(1.0, 12);
+  const RadiationSolution s = solve_radiation(g, w, bem_options(rho));
+  for (double chi_deg : {90.0, 270.0, 150.0}) {
+    const WaveCondition wave = make_wave_condition(w, 0.0, chi_deg * kDeg, 9.81);
+    const SectionalExcitation e = sectional_excitation(g, s, wave, strip_options(rho));
+    std::vector<StripStation> p = prism(g, L);
+    for (auto& st : p) st.weight_m = 0.5 * L;  // the two stations stand for half the length each
+    const WaveExcitation f = strip_excitation(p, {s, s}, wave, strip_options(rho));
+    // two stations at -+L/2 with half the length each: the mean of e^{-+i k L cos chi / 2} = cos(k L cos chi / 2)
+    const double kc = wave.wave_number_1_m * std::cos(wave.heading_rad) * 0.5 * L;
+    for (int b = 0; b < 3; ++b)
+      EXPECT_NEAR(std::abs(f.total(b) - L * std::cos(kc) * e.total(b)), 0.0, 1e-12 * std::abs(L * e.total(b)) + 1e-9)
+          << "chi " << chi_deg << " mode " << b;
+  }
+}
+
 TEST(SectionBem, PotentialsReproduceCoefficients) {
   // theory-notes 2.5 in the e^{+i w t} convention: a_kj = -rho Re Int psi_j n_k dl,
   // b_kj = rho w Im Int psi_j n_k dl (psi per unit velocity; derivation in strip.cpp (4)).
