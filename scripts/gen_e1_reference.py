@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Generate tests/solver/e1_reference_mpmath.inc (needs python3-mpmath from Debian; run from the project root): E1(z), e^z E1(z) and Ein(z) on a polar grid covering
-all three regions of solver/complex_expint.cpp and their boundaries, with mpmath at 40 digits.
+all three regions of solver/section/complex_expint.cpp and their boundaries, with mpmath at 40 digits.
 mpmath's e1 uses the principal branch with the upper-side value on the negative real axis
 (E1(-x) = -Ei(x) - i pi), the same convention as expint_e1."""
 import math

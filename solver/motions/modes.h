@@ -64,7 +64,7 @@ struct WaveCondition {
 /// @param[in] heading_rad chi
 /// @param[in] g_m_s2 gravity
 /// @return k = omega^2/g and omega_e = omega - k U cos chi (the phase of the wave at a hull-fixed
-///         point, see the derivation in theory-notes 1.2 with beta = 0)
+///         point, see the derivation in docs/theory.md §1 with beta = 0)
 WaveCondition make_wave_condition(double omega_rad_s, double speed_m_s, double heading_rad, double g_m_s2);
 
 }  // namespace driftstrip

@@ -7,7 +7,7 @@
 /// h = I_G w + r_G x m (v + w x r_G) = m [r_G]x v + (I_G - m [r_G]x [r_G]x) w. Hence
 ///   M = [[ m 1, -m [r_G]x ], [ m [r_G]x, I_G - m [r_G]x^2 ]],
 /// e.g. M24 = -m z_G, M26 = m x_G, M35 = -m x_G, M34 = m y_G, M44 = I_G,xx + m (y_G^2 + z_G^2)
-/// (the entries of theory-notes 2.8, now with y_G and the full tensor).
+/// (the entries of docs/theory.md §4, now with y_G and the full tensor).
 ///
 /// Restoring (6x6 about O, F = -C xi, waterplane at z = 0). A hull point r moves by
 /// xi_t + alpha x r with alpha = (xi4, xi5, xi6); a waterplane point (x, y, 0) rises by
@@ -20,14 +20,14 @@
 ///   C46 = -rho g V x_B + m g x_G,  C56 = -rho g V y_B + m g y_G  (C64 = C65 = 0),
 /// which is the standard matrix of linear hydrostatics (e.g. the WAMIT User Manual's hydrostatic
 /// coefficients). C46, C56 vanish in free-floating equilibrium (m = rho V, x_G = x_B, y_G = y_B).
-/// For an upright hull C44 = rho g V GM_T (theory-notes 2.8). Every block is a tensor under
+/// For an upright hull C44 = rho g V GM_T (docs/theory.md §4). Every block is a tensor under
 /// rotation about z: (Int y dA, -Int x dA) is the first-moment vector turned by -90 deg, the
 /// (roll, pitch) block is the waterplane inertia tensor Int (|r|^2 1 - r r^T) dA plus an isotropic
 /// part, and (C46, C56) is a vector, so C' = T C T^T with T = blockdiag(R, R).
 ///
 /// Equation of motion, time factor e^{+i omega_e t} (xi' = i omega_e xi, xi'' = -omega_e^2 xi):
 ///   (M + A) xi'' + B xi' + C xi = F   =>   [-omega_e^2 (M + A) + i omega_e B + C] xi = F
-/// (theory-notes 2.8 writes -i omega_e B for e^{-i omega t}; the sign flips with the time factor).
+/// (docs/theory.md §4 writes -i omega_e B for e^{-i omega t}; the sign flips with the time factor).
 #include "solver/motions/motions.h"
 
 #include <cmath>

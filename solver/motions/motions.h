@@ -7,7 +7,7 @@
 ///
 /// The 6x6 versions (surge, sway, heave, roll, pitch, yaw) exist because the mass and restoring
 /// matrices are tensors only with all six modes: for a rotation beta about z,
-/// M' = T M T^T and C' = T C T^T with T = blockdiag(R, R) (theory-notes 1.2). The 5x5 matrices are
+/// M' = T M T^T and C' = T C T^T with T = blockdiag(R, R) (docs/theory.md §1). The 5x5 matrices are
 /// the 6x6 ones with the surge row and column removed.
 #include "solver/motions/modes.h"
 

@@ -67,7 +67,7 @@ SeakeepingProblem make_problem(const SeakeepingCase& c, double drift_deg) {
     DriftCut cut = cut_at_drift(*c.mesh, so);  // the one rotation of the mesh for this drift angle
     p.table = std::move(cut.table);
     // the restoring from the hull turned into the travel frame; that this equals the rotated tensors is
-    // tested (tests/solver/seakeeping_test.cpp)
+    // tested (tests/solver/seakeeping/seakeeping_test.cpp)
     p.hydro_travel = hydrostatic_data(cut.travel_hydrostatics, c.fluid.rho_kg_m3, c.fluid.g_m_s2);
   }
   p.mass_travel = rotate_mass_about_z(c.mass_hull, -drift_angle_rad(p.table));

@@ -17,7 +17,7 @@
 //
 // Branch cut: the principal branch, cut along the negative real axis. ON the cut (Im z == 0, Re z < 0) the
 // value is taken from the UPPER side, E1(-x + i0) = -Ei(x) - i pi, as the Green function needs
-// (theory-notes 2.2). A negative zero imaginary part (Im z == -0.0) is treated as +0, i.e. also gives the
+// (docs/theory.md §2). A negative zero imaginary part (Im z == -0.0) is treated as +0, i.e. also gives the
 // upper-side value; only Im z < 0 strictly gives the lower side, E1(conj z) = conj E1(z).
 #pragma once
 

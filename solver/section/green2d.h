@@ -5,7 +5,7 @@
 // p = (y, z), source point q = (xi, zeta). Time factor e^{-i omega t}; laplacian G = 2 pi delta; K = omega^2/g.
 //
 // Form (Mackay 2021, Eur. J. Mech. B/Fluids 87:151-160, as written out in the rodpcastro blog post 0009;
-// theory-notes §2.2):
+// docs/theory.md §2):
 //   X = K|y - xi|,  V = -K(z + zeta) >= 0,  Z = V - iX,  r1 = |p - q|,  r3 = |p - q'|,  q' = (xi, -zeta)
 //   G = log r1 - log r3 - 2 Re[F(Z)] - 2 pi i e^{-Z},   F(Z) = e^{-Z} E1(-Z),
 // with E1 taken on the upper side of its cut when X = 0 (-Z = -V + i0). G satisfies G_zeta = K G on zeta = 0
@@ -13,7 +13,7 @@
 //
 // Split used by the panel method: G = log r1 + log r3 + G_reg with the regular part
 //   G_reg = -2 Re[H(Z)] + 2 log K - 2 pi i e^{-Z},   H(Z) = F(Z) + log(-Z)   (|-Z| = K r3),
-// where H is bounded at Z -> 0 (H -> -gamma) and H'(Z) = -F(Z) (from F' = -F - 1/Z, theory-notes §2.2).
+// where H is bounded at Z -> 0 (H -> -gamma) and H'(Z) = -F(Z) (from F' = -F - 1/Z, docs/theory.md §2).
 // Because Z is linear in the arc length along a straight panel (on each side of y = xi), the panel
 // integrals of G_reg and of its normal derivative have closed forms in H, Z log(-Z) and e^{-Z} at the panel
 // ends (the E1-based segment integration of Frank 1967, NSRDC Rep. 2375). The log r1, log r3 parts and their
@@ -46,7 +46,7 @@ struct GreenPoint {
   Eigen::Vector2cd grad_p;          ///< (dG/dy, dG/dz): gradient with respect to the FIELD point p
 };
 
-/// Deep-water Green function and gradients at a point pair (theory-notes §2.2; Mackay 2021).
+/// Deep-water Green function and gradients at a point pair (docs/theory.md §2; Mackay 2021).
 /// @param[in] p  field point (y, z), z <= 0.
 /// @param[in] q  source point (xi, zeta), zeta <= 0, q != p and q' != p.
 /// @param[in] K  wave number omega^2/g, K > 0.
@@ -54,7 +54,7 @@ struct GreenPoint {
 GreenPoint green2d(const Eigen::Vector2d& p, const Eigen::Vector2d& q, double K);
 
 /// Wave part W = G - log(r1/r3) = -2 Re F - 2 pi i e^{-Z} as a function of V = -K(z+zeta) >= 0 and
-/// X = K|y - xi| >= 0 (the W column of the theory-notes §2.3 table).
+/// X = K|y - xi| >= 0 (the W column of the docs/theory.md §2 table).
 /// @param[in] V  nondimensional depth sum, >= 0.
 /// @param[in] X  nondimensional horizontal distance, >= 0 (X = 0 uses the upper side of the E1 cut).
 /// @return W.

@@ -162,7 +162,7 @@ std::vector<Vector2d> lid_points(const Discretisation& d, std::size_t pc, int M)
   return lid;
 }
 
-/// Roll normal n_4 = (y - y_c) n_z - (z - z_c) n_y (theory-notes §2.1) at a point.
+/// Roll normal n_4 = (y - y_c) n_z - (z - z_c) n_y (docs/theory.md §2) at a point.
 inline double roll_normal(const Vector2d& q, const Vector2d& n, const Vector2d& axis) {
   return (q.x() - axis.x()) * n.y() - (q.y() - axis.y()) * n.x();
 }
@@ -337,7 +337,7 @@ InternalSolution SectionSolver::Impl::solve(double omega, const std::vector<int>
 
   // Normal velocities: radiation n_j at midpoints (exact panel averages: n is constant on a panel and n_4 is
   // linear); diffraction -d(phi_0)/dn averaged exactly over each panel, with phi_0 = -i (g/omega)
-  // e^{Kz + i s K y} (theory-notes §2.5), so d(phi_0)/dn = K (n_z + i s n_y) phi_0.
+  // e^{Kz + i s K y} (docs/theory.md §2), so d(phi_0)/dn = K (n_z + i s n_y) phi_0.
   sol.moments = panel_moments(d.panels, K, frames.front().isa);
   sol.normal_velocity.resize(N, 3);
   SplitCols Vn;
@@ -418,8 +418,8 @@ void coefficients_from_potentials(const RadiationSolution& r, double rho, Eigen:
 namespace {
 
 /// Radiation post-processing in the internal convention, then conjugation to the API convention.
-/// T_kj = -int phi_j n_k ds, a_kj = rho Re T_kj, b_kj = rho omega Im T_kj (theory-notes §2.5);
-/// H_j^{+/-} = int (n_j - phi_j d/dn) e^{K zeta -/+ i K y} ds (theory-notes §2.5), with the exact panel
+/// T_kj = -int phi_j n_k ds, a_kj = rho Re T_kj, b_kj = rho omega Im T_kj (docs/theory.md §2);
+/// H_j^{+/-} = int (n_j - phi_j d/dn) e^{K zeta -/+ i K y} ds (docs/theory.md §2), with the exact panel
 /// integral of the exponential and n_j, phi_j constant per panel.
 /// @param[in] sol    internal solution.
 /// @param[in] omega  frequency.
@@ -457,7 +457,7 @@ RadiationSolution radiation_result(const InternalSolution& sol, double omega, co
 }
 
 /// Excitation for diffraction column `col` (internal), conjugated to the API convention.
-/// X_k = -i omega rho int (phi_0 + phi_7) n_k ds (theory-notes §2.5): Froude-Krylov with phi_0 integrated
+/// X_k = -i omega rho int (phi_0 + phi_7) n_k ds (docs/theory.md §2): Froude-Krylov with phi_0 integrated
 /// exactly over each panel (n_4 is linear along a panel: n_4(s) = n_4(start) - s), diffraction with the
 /// panel-constant phi_7.
 /// @param[in] sol    internal solution.

@@ -2,7 +2,7 @@
 // Close-fit panel method for the 2D radiation and beam-sea diffraction problems of one ship section in deep
 // water (strip-theory section hydrodynamics).
 //
-// Formulation (theory-notes §2.2 last bullet; Kashiwagi's NSM code, VelocityPotential.m):
+// Formulation (docs/theory.md §2 last bullet; Kashiwagi's NSM code, VelocityPotential.m):
 //   c(p) phi(p) + int_S phi dG/dn_q ds = int_S V_n G ds,   n out of the body INTO the fluid,
 // c = pi at panel midpoints, c = 0 at points on the interior waterline (irregular-frequency removal,
 // Ohmatsu 1975 / Haraguchi & Ohmatsu 1983 as in Kashiwagi's code). Discretisation after Frank (1967, NSRDC
@@ -11,7 +11,7 @@
 // source of green2d.h; every panel integral (log r1, log r3 and the E1 wave part, and their normal
 // derivatives) is done in closed form.
 //
-// TIME CONVENTIONS. Internally everything uses e^{-i omega t} as in theory-notes §2. At this API boundary
+// TIME CONVENTIONS. Internally everything uses e^{-i omega t} as in docs/theory.md §2. At this API boundary
 // every complex result (potentials, Kochin functions, excitation) is CONJUGATED, so that the physical value
 // is Re(X e^{+i omega t}) (the STF 1970 / seakeeping convention). Real results (a, b, |A|) are unaffected.
 #pragma once
@@ -77,7 +77,7 @@ struct RadiationSolution {
   Eigen::Matrix<double, Eigen::Dynamic, 3> normal_velocity;  ///< n_j at panel midpoints
   Eigen::Matrix3d added_mass;  ///< a_jk per unit length (kg/m, kg, kg m); a_kj = rho Re T_kj, T_kj = -int phi_j n_k ds
   Eigen::Matrix3d damping;     ///< b_jk per unit length; b_kj = rho omega Im T_kj (internal convention)
-  /// Kochin functions, API (e^{+i omega t}) convention: H_j^{+/-} = conj of theory-notes §2.5's
+  /// Kochin functions, API (e^{+i omega t}) convention: H_j^{+/-} = conj of docs/theory.md §2's
   /// int_S (n_j - phi_j d/dn) e^{K zeta -/+ i K y} ds, i.e. H_j^{+/-} = int_S (n_j - phi_j d/dn) e^{K zeta +/- i K y} ds
   /// with the API potential; far field phi_j -> +i H_j^{+/-} e^{K z -/+ i K y} for y -> +/-inf.
   Eigen::Vector3cd kochin_plus, kochin_minus;

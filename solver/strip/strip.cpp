@@ -47,7 +47,7 @@
 ///              + (U/(i omega_e)) w_j(x_A) c_k(x_A;U) t^A_{b(j)b(k)}       [transom]
 ///     (note w_j + mu_j U/(i omega_e) = c_j(x; -U)), and  T = omega_e^2 A - i omega_e B, i.e.
 ///       A_jk = Re T_jk / omega_e^2,   B_jk = -Im T_jk / omega_e.
-///     This is the generic recipe of theory-notes 2.6 and reproduces STF Table 1 line by line,
+///     This is the generic recipe of docs/theory.md §3 and reproduces STF Table 1 line by line,
 ///     e.g. A35 = -Int x a33 - (U/w^2) B33^0 + (U/w^2) x_A b33^A - (U^2/w^2) a33^A,
 ///     B33 = Int b33 + U a33^A, A55 = Int x^2 a33 + (U^2/w^2) A33^0 - (U/w^2) x_A^2 b33^A
 ///     + (U^2/w^2) x_A a33^A. Without the transom term T_jk(U) = T_kj(-U) whenever t is symmetric

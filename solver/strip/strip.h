@@ -40,7 +40,7 @@ struct StripOptions : Fluid {  // density and gravity: those the section solutio
   /// Add STF's transom (aft-end) terms when the aftmost station has a nonzero section.
   bool transom_terms = true;
   /// Use the symmetric part (a + a^T)/2, (b + b^T)/2 of each 2D section's 3x3 matrices. 2D
-  /// reciprocity makes them symmetric (theory-notes 2.5); a collocation BEM is symmetric only to
+  /// reciprocity makes them symmetric (docs/theory.md §2); a collocation BEM is symmetric only to
   /// its discretisation error, and that error would otherwise show up as a violation of the
   /// Timman-Newman relations A_jk(U) = A_kj(-U) for the cross-base-mode pairs (e.g. A24, A46).
   bool symmetrize_section_coefficients = true;
@@ -74,7 +74,7 @@ std::vector<RadiationSolution> solve_stations(const std::vector<StripStation>& s
                                               const BemOptions& opt);
 
 /// 5x5 added mass and damping about the origin, STF (1970) Table 1, in the generic form of
-/// theory-notes 2.6 (re-derived in strip.cpp), covering every coupling including the ones only
+/// docs/theory.md §3 (re-derived in strip.cpp), covering every coupling including the ones only
 /// asymmetric sections produce (A23, A25, A34, A36, A45, A56, ...).
 /// @param[in] stations hull stations (any order, distinct x)
 /// @param[in] sections section solutions, sections[i] for stations[i], at omega_e
@@ -146,7 +146,7 @@ StripCondition strip_condition(const StripHull& hull, const std::vector<Radiatio
 std::vector<double> trapezoid_weights(const std::vector<double>& x);
 
 /// Roll axis (y_c, z_c) that the solver used, recovered from its normal_velocity column 2
-/// (n4 = (y - y_c) n_z - (z - z_c) n_y, theory-notes 2.1) by least squares.
+/// (n4 = (y - y_c) n_z - (z - z_c) n_y, docs/theory.md §2) by least squares.
 /// @param[in] s section solution (nonempty)
 /// @throws std::invalid_argument when the columns are not the sway/heave/roll normals of the panels
 Eigen::Vector2d roll_axis_of(const RadiationSolution& s);

@@ -503,7 +503,7 @@ TEST(Cli, SectionSemicircleAndBadInput) {
   r = run("section --semicircle 1 --omega nan");
   EXPECT_EQ(r.status, 2) << r.out;
   // oblique seas through STF's sectional f + h; at 90 deg both ways must agree (strip.cpp's
-  // diffraction matches the direct 2D solve to 2e-4, tests/solver/strip_test.cpp)
+  // diffraction matches the direct 2D solve to 2e-4, tests/solver/strip/strip_test.cpp)
   r = run("section --rectangle 2 1 --omega 2 --excitation-heading 45,90,89.999");
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("2,45,heave,"), std::string::npos) << r.out;

@@ -78,7 +78,7 @@ inline SectionGeometry semicircle_section(double radius_m, int panels) {
   return mirror_half(half);
 }
 
-/// Asymmetric trapezoid (theory-notes 3.2 shape, scaled): (-s,0) -> (-0.4 s,-s) -> (s,-s) -> (s,0),
+/// Asymmetric trapezoid (docs/validation.md §3 shape, scaled): (-s,0) -> (-0.4 s,-s) -> (s,-s) -> (s,0),
 /// `per_edge` panels per edge.
 inline SectionGeometry trapezoid_section(double s, int per_edge) {
   const std::vector<Eigen::Vector2d> corners{{-s, 0.0}, {-0.4 * s, -s}, {s, -s}, {s, 0.0}};

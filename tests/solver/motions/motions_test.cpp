@@ -69,7 +69,7 @@ HydrostaticData polygon_waterplane(const std::vector<Eigen::Vector2d>& v, Hydros
 std::vector<Eigen::Vector2d> skew_waterplane() { return {{-2.0, -0.4}, {1.5, -0.6}, {2.6, 0.1}, {1.2, 0.7}, {-1.8, 0.5}}; }
 
 TEST(MassMatrix, EntriesAboutOrigin) {
-  // theory-notes 2.8 entries, extended to y_G and the full tensor (derivation in motions.cpp).
+  // docs/theory.md §4 entries, extended to y_G and the full tensor (derivation in motions.cpp).
   const MassProperties m = skew_mass();
   const Matrix5d mm = rigid_body_mass_matrix(m);
   const double xg = m.cog_m.x(), yg = m.cog_m.y(), zg = m.cog_m.z(), mass = m.mass_kg;
@@ -91,7 +91,7 @@ TEST(MassMatrix, EntriesAboutOrigin) {
 }
 
 TEST(MassMatrix, RotatedHullIsRotatedTensor) {
-  // theory-notes 1.2: M' = T M T^T, T = blockdiag(R, R), rotation about a point on the z axis.
+  // docs/theory.md §1: M' = T M T^T, T = blockdiag(R, R), rotation about a point on the z axis.
   const MassProperties m = skew_mass();
   for (double beta : {0.1, -0.35, 1.2, 3.0}) {
     const Matrix6d t = rotation_about_z_6dof(beta);
@@ -103,7 +103,7 @@ TEST(MassMatrix, RotatedHullIsRotatedTensor) {
 }
 
 TEST(Restoring, UprightSymmetricHullGivesGM) {
-  // theory-notes 2.8: C33 = rho g A_w, C35 = -rho g A_w x_F, C44 = rho g V GM_T, C55 = rho g V GM_L.
+  // docs/theory.md §4: C33 = rho g A_w, C35 = -rho g A_w x_F, C44 = rho g V GM_T, C55 = rho g V GM_L.
   HydrostaticData h;
   h.rho_kg_m3 = 1000;
   h.g_m_s2 = 9.81;
@@ -129,7 +129,7 @@ TEST(Restoring, UprightSymmetricHullGivesGM) {
 }
 
 TEST(Restoring, RotatedHullIsRotatedTensor) {
-  // theory-notes 1.2: C' = T C T^T. The waterplane moments are recomputed from the rotated polygon
+  // docs/theory.md §1: C' = T C T^T. The waterplane moments are recomputed from the rotated polygon
   // (not rotated as tensors), so the test checks the C45/C34 terms against geometry.
   HydrostaticData base;
   base.rho_kg_m3 = 1025;
@@ -160,7 +160,7 @@ TEST(Restoring, RotatedHullIsRotatedTensor) {
 }
 
 TEST(EquationsOfMotion, StaticLimitAndPhaseAtResonance) {
-  // theory-notes 4 item 12: omega -> 0 gives C xi = F. Single-DOF check of the e^{+i w t} sign:
+  // docs/validation.md §4 item 12: omega -> 0 gives C xi = F. Single-DOF check of the e^{+i w t} sign:
   // at resonance xi = F / (i w B), i.e. the response lags the force by 90 deg.
   Matrix5d m = Eigen::Matrix<double, 5, 1>(10.0, 10.0, 20.0, 30.0, 40.0).asDiagonal();
   Matrix5d c = Eigen::Matrix<double, 5, 1>(1.0, 50.0, 50.0, 50.0, 50.0).asDiagonal();

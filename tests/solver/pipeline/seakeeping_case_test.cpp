@@ -85,7 +85,7 @@ TEST(Drift, ZeroDriftHeadSeasHasNoLateralMotionAndBothFramesAgree) {
 }
 
 TEST(Drift, MirrorSymmetryBetaChiAgainstMinusBetaMinusChi) {
-  // theory-notes 4.5: RAO amplitudes at (beta, chi) equal those at (-beta, -chi); -90 written as 270.
+  // docs/validation.md §5: RAO amplitudes at (beta, chi) equal those at (-beta, -chi); -90 written as 270.
   const double U = 0.15 * std::sqrt(9.81 * 175);
   for (double beta : {5.0, 10.0}) {
     SeakeepingSolver a = sr108().solver(beta), b = sr108().solver(-beta);

@@ -35,7 +35,7 @@ TEST(Seakeeping, EncounterFrequencyIsTheSameInHullAndTravelAxes) {
 }
 
 TEST(Seakeeping, MassAndRestoringFromTheRotatedHullAreTheRotatedTensors) {
-  // theory-notes 1.2: M' = T M T^T, C' = T C T^T with T = blockdiag(R, R); the rotated
+  // docs/theory.md §1: M' = T M T^T, C' = T C T^T with T = blockdiag(R, R); the rotated
   // waterplane brings C34 and C45.
   const double zw = 9.5, rho = 1025, g = 9.81;
   const Hydrostatics h = compute_hydrostatics(sr108(), zw);

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Tests of the deep-water 2D Green function (solver/green2d.h).
+// Tests of the deep-water 2D Green function (solver/section/green2d.h).
 //
 // Sources of the checks:
-//  * theory-notes §2.3 [C] W/F table (wave part W = -2 Re F - 2 pi i e^{-Z});
-//  * the defining properties of the pulsating source (theory-notes §2.2, Mackay 2021; Wehausen & Laitone
+//  * docs/theory.md §2 [C] W/F table (wave part W = -2 Re F - 2 pi i e^{-Z});
+//  * the defining properties of the pulsating source (docs/theory.md §2, Mackay 2021; Wehausen & Laitone
 //    1960 §13): free-surface condition dG/dz = K G on z = 0, Laplace equation, reciprocity G(p,q) = G(q,p),
 //    outgoing far field -2 pi i e^{K(z+zeta)} e^{iK|y-xi|} (time factor e^{-i omega t});
 //  * the closed-form panel integrals (straight segments as in Frank 1967, NSRDC Rep. 2375; E1-based wave
@@ -50,7 +50,7 @@ TEST(Green2d, FastAtan2MatchesLibm) {
 }
 
 TEST(Green2d, NotesWaveTable) {
-  // theory-notes §2.3, W column (12 significant digits).
+  // docs/theory.md §2, W column (12 significant digits).
   struct Row {
     double V, X;
     cd W;
@@ -62,7 +62,7 @@ TEST(Green2d, NotesWaveTable) {
 }
 
 TEST(Green2d, SplitEqualsNotesForm) {
-  // G = log(r1/r3) + W  (theory-notes §2.2, second line) must equal log r1 + log r3 + G_reg.
+  // G = log(r1/r3) + W  (docs/theory.md §2, second line) must equal log r1 + log r3 + G_reg.
   const double K = 1.3;
   const Vector2d pts[][2] = {
       {{0.2, -0.5}, {1.1, -0.3}}, {{0.0, -1e-4}, {1e-4, -2e-4}}, {{-3.0, -2.0}, {4.0, -0.1}}, {{0.5, 0.0}, {0.5, -0.7}}};
@@ -75,7 +75,7 @@ TEST(Green2d, SplitEqualsNotesForm) {
 }
 
 TEST(Green2d, FreeSurfaceCondition) {
-  // dG/dz - K G = 0 on z = 0 (theory-notes §2.1, K = omega^2/g), in the field and in the source variable.
+  // dG/dz - K G = 0 on z = 0 (docs/theory.md §2, K = omega^2/g), in the field and in the source variable.
   for (double K : {0.05, 1.0, 7.0}) {
     for (const Vector2d& q : {Vector2d(0.3, -0.4), Vector2d(-1.0, -0.05), Vector2d(2.0, -2.0)}) {
       const Vector2d p(0.1, 0.0);
@@ -127,7 +127,7 @@ TEST(Green2d, RegularPartIsHarmonic) {
 }
 
 TEST(Green2d, OutgoingFarField) {
-  // G -> -2 pi i e^{K(z+zeta)} e^{iK|y-xi|} (theory-notes §2.2); the remainder decays like 1/X^2.
+  // G -> -2 pi i e^{K(z+zeta)} e^{iK|y-xi|} (docs/theory.md §2); the remainder decays like 1/X^2.
   const double K = 1.0;
   const Vector2d q(0.0, -0.5);
   double prev = 1.0;

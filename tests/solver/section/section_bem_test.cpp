@@ -1,15 +1,15 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Tests of the 2D section panel method (solver/section_bem.h).
+// Tests of the 2D section panel method (solver/section/section_bem.h).
 //
 // Reference numbers and their sources (every table value below carries its source):
-//  * theory-notes §3.1 [C] reference panel method (240 panels, 16 lid points), semicircle table; heave
+//  * docs/validation.md §3 [C] reference panel method (240 panels, 16 lid points), semicircle table; heave
 //    agrees with Ursell (1949, QJMAM 2:218-231) multipoles, sway with the Vugts (1968, Int. Shipb. Progr.
 //    15:251-276) analytic curves; exact limits a33* -> 1, a22* -> 4/pi^2 (omega -> inf), a22* -> 1 (omega -> 0),
-//    roll about O = 0, a44 = zc^2 a22, a24 = zc a22 (theory-notes §3.1, derived there).
-//  * theory-notes §3.2 [C] reference panel method: rectangle B/T = 2 (300 panels, 20 lid points; measured by
+//    roll about O = 0, a44 = zc^2 a22, a24 = zc a22 (docs/validation.md §3, derived there).
+//  * docs/validation.md §3 [C] reference panel method: rectangle B/T = 2 (300 panels, 20 lid points; measured by
 //    Vugts 1968) and the asymmetric trapezoid (g = 1, rho = 1).
-//  * theory-notes §2.4 [C]: rectangle irregular frequencies K_n = (n pi/B) coth(n pi T/B), K b = 1.7127 for n=1.
-//  * theory-notes §2.5: a_kj = rho Re T_kj, b_kj = rho omega Im T_kj; energy identity
+//  * docs/theory.md §2 [C]: rectangle irregular frequencies K_n = (n pi/B) coth(n pi T/B), K b = 1.7127 for n=1.
+//  * docs/theory.md §2: a_kj = rho Re T_kj, b_kj = rho omega Im T_kj; energy identity
 //    b_jk = rho g^2/(2 omega^3) Re[A_j^+ conj A_k^+ + A_j^- conj A_k^-], A = K H (Newman 1976 / Kashiwagi NSM
 //    ForceAndKochin.m); Haskind |X_j| = (rho g^2/omega^2) Abar_j^- (up-wave side), reciprocity a = a^T, b = b^T.
 //  * Frank (1967, NSRDC Rep. 2375) discretisation; Kashiwagi NSM code (VelocityPotential.m) for the interior
@@ -72,7 +72,7 @@ SectionGeometry mirrored(const SectionGeometry& g) {
 
 double rel(double a, double b) { return std::abs(a - b) / std::abs(b); }
 
-/// Energy identity matrix rho g^2/(2 omega^3) Re[A_j^+ conj A_k^+ + A_j^- conj A_k^-], A = K H (theory-notes §2.5).
+/// Energy identity matrix rho g^2/(2 omega^3) Re[A_j^+ conj A_k^+ + A_j^- conj A_k^-], A = K H (docs/theory.md §2).
 Eigen::Matrix3d damping_from_far_field(const RadiationSolution& r, const BemOptions& o) {
   const double w = r.omega_rad_s, K = r.wave_number_1_m;
   Eigen::Matrix3d b;
@@ -92,7 +92,7 @@ Eigen::Matrix3d damping_from_far_field(const RadiationSolution& r, const BemOpti
 struct SemicircleRow {
   double omega_star, KR, a33, b33, abar3, x3, a22, b22, abar2, x2;
 };
-// theory-notes §3.1 [C] reference panel method (240 panels, 16 lid points). a* = a/(rho A), A = pi R^2/2;
+// docs/validation.md §3 [C] reference panel method (240 panels, 16 lid points). a* = a/(rho A), A = pi R^2/2;
 // b* = b/(rho A) sqrt(R/g); x3 = |X3|/(rho g zeta_a B), B = 2R; x2 = |X2|/(rho g zeta_a K A).
 const SemicircleRow kSemicircle[] = {
     {0.1, 0.01, 3.2619, 0.2380, 0.0193, 0.9667, 1.0135, 0.0001, 0.0003, 2.0007},
@@ -117,7 +117,7 @@ constexpr double kMaxAbar2 = 1.7041;    // largest Abar2 of the table range (ome
 
 /// Tolerance for the small sway damping and sway wave amplitude: 1 % relative, but where the table value is
 /// below a tenth of the column maximum, 1 % of the column maximum absolutely. Reason: b22* ~ 2 pi omega*^5 and
-/// Abar2 ~ pi (KR)^2 (theory-notes §3.1) are tiny at low omega* (b22* = 0.0001, 0.0020, 0.0155) and the table
+/// Abar2 ~ pi (KR)^2 (docs/validation.md §3) are tiny at low omega* (b22* = 0.0001, 0.0020, 0.0155) and the table
 /// gives 4 decimals, so the table itself is only +/-50 % (0.0001; the asymptote 2 pi 0.1^5 = 6.3e-5, which
 /// this solver reproduces, rounds to it) or +/-2.5 % (0.0020) accurate there; a relative test would measure
 /// the rounding of the table, not the solver.
@@ -167,7 +167,7 @@ TEST_P(SemicircleTable, RadiationAndExcitationWithinOnePercent) {
 INSTANTIATE_TEST_SUITE_P(Panels, SemicircleTable, ::testing::Values(40, 80));
 
 TEST(SemicircleIdentities, HaskindAndEnergy) {
-  // Haskind (theory-notes §2.5): |X_j| = (rho g^2/omega^2) Abar_j^- for the wave towards +y, and in complex
+  // Haskind (docs/theory.md §2): |X_j| = (rho g^2/omega^2) Abar_j^- for the wave towards +y, and in complex
   // form X_j = -rho g H_j^- (API convention); energy identity for the damping matrix. Both are exact for the
   // polygon and hold to the O(h^2) discretisation error: 1e-3 with 80 panels over omega* = 0.1..1.6 and with
   // 40 panels up to omega* = 1.0 (K L <= 0.08). At 40 panels and omega* = 1.6 (K L = 0.2) the Haskind
@@ -202,7 +202,7 @@ TEST(SemicircleIdentities, HaskindAndEnergy) {
 }
 
 TEST(SemicircleLimits, HighFrequency) {
-  // theory-notes §3.1: a33* -> 1 and a22* -> 4/pi^2 as omega -> inf, approached from below and slowly; the
+  // docs/validation.md §3: a33* -> 1 and a22* -> 4/pi^2 as omega -> inf, approached from below and slowly; the
   // reference BEM gives 0.9777 / 0.3629 at KR = 20 and 0.9913 / 0.3893 at KR = 50 (4 digits). 320 panels keep
   // 25 panels per wavelength at KR = 50.
   const BemOptions o;
@@ -224,7 +224,7 @@ TEST(SemicircleLimits, HighFrequency) {
 }
 
 TEST(SemicircleLimits, LowFrequencySway) {
-  // theory-notes §3.1: a22* -> 1 as omega -> 0 (rigid-wall image: a full circle). a22* - 1 ~ 1.3 KR, so
+  // docs/validation.md §3: a22* -> 1 as omega -> 0 (rigid-wall image: a full circle). a22* - 1 ~ 1.3 KR, so
   // at omega* = 0.01 (KR = 1e-4) it must be 1 within 1e-3.
   const BemOptions o;
   const RadiationSolution r = solve_radiation(semicircle(1.0, 80), 0.01 * std::sqrt(o.g_m_s2), o);
@@ -232,7 +232,7 @@ TEST(SemicircleLimits, LowFrequencySway) {
 }
 
 TEST(SemicircleLimits, RollAxisBookkeeping) {
-  // theory-notes §3.1: about O every normal passes through the axis (n4 = 0 at the chord midpoints too), so
+  // docs/validation.md §3: about O every normal passes through the axis (n4 = 0 at the chord midpoints too), so
   // a44 = b44 = a24 = b24 = 0; about (0, zc), n4 = zc n_y, so a44 = zc^2 a22 and a24 = zc a22 (same for b).
   BemOptions o;
   const SectionGeometry g = semicircle(1.0, 40);
@@ -287,7 +287,7 @@ TEST(SemicircleConventions, StaticLimitsAndTimeFactor) {
 }
 
 // ---------------------------------------------------------------------------------------------------------
-// Asymmetric trapezoid (theory-notes §3.2): (-1,0) -> (-0.4,-1) -> (1,-1) -> (1,0), g = 1, rho = 1, axis (0,0)
+// Asymmetric trapezoid (docs/validation.md §3): (-1,0) -> (-0.4,-1) -> (1,-1) -> (1,0), g = 1, rho = 1, axis (0,0)
 
 SectionGeometry trapezoid() {
   // 120 panels, cosine-clustered towards every corner (36 on the slanted side, 48 on the bottom, 36 on the wall).
@@ -299,7 +299,7 @@ struct TrapezoidCase {
   double a[3][3], b[3][3];
   double x_plus[3], x_minus[3];
 };
-// theory-notes §3.2 [C] reference panel method; modes sway, heave, roll; |X| with rho g zeta_a = 1.
+// docs/validation.md §3 [C] reference panel method; modes sway, heave, roll; |X| with rho g zeta_a = 1.
 const TrapezoidCase kTrapezoid[] = {
     {0.3,
      {{2.662, 0.7458, 0.4942}, {0.7458, 1.476, 0.3349}, {0.4943, 0.3349, 0.3117}},
@@ -344,7 +344,7 @@ TEST(Trapezoid, CoefficientsWithinTwoPercent) {
       EXPECT_NEAR(xm, c.x_minus[j], 0.02 * c.x_minus[j]) << "K " << c.K << " |X-| " << j;
       worst_x = std::max({worst_x, rel(xp, c.x_plus[j]), rel(xm, c.x_minus[j])});
     }
-    // Reciprocity a = a^T, b = b^T (theory-notes §2.5), relative to the largest entry.
+    // Reciprocity a = a^T, b = b^T (docs/theory.md §2), relative to the largest entry.
     const double sa = (r.added_mass - r.added_mass.transpose()).cwiseAbs().maxCoeff() / r.added_mass.cwiseAbs().maxCoeff();
     const double sb = (r.damping - r.damping.transpose()).cwiseAbs().maxCoeff() / r.damping.cwiseAbs().maxCoeff();
     EXPECT_LT(sa, 1e-3) << "K " << c.K;
@@ -363,7 +363,7 @@ TEST(Trapezoid, CoefficientsWithinTwoPercent) {
 }
 
 TEST(Trapezoid, MirrorImage) {
-  // theory-notes §3.2: y -> -y flips the signs of the (sway,heave) and (heave,roll) couplings, keeps the others,
+  // docs/validation.md §3: y -> -y flips the signs of the (sway,heave) and (heave,roll) couplings, keeps the others,
   // and swaps the exciting-force amplitudes of the two wave directions. The mirrored panelling is the exact
   // mirror image, so this holds to round-off.
   const BemOptions o = unit_fluid();
@@ -386,7 +386,7 @@ TEST(Trapezoid, MirrorImage) {
 }
 
 TEST(Trapezoid, HaskindBothDirections) {
-  // Asymmetric Haskind (theory-notes §2.5): wave towards +y <-> Abar^-, towards -y <-> Abar^+. Roll is left
+  // Asymmetric Haskind (docs/theory.md §2): wave towards +y <-> Abar^-, towards -y <-> Abar^+. Roll is left
   // out: |X4(+y)| = 0.026 is a near-cancellation (1/10 of the other direction) and its relative error is
   // correspondingly larger (5.6e-3 at 120 panels, K = 1); it is checked against the reference table above instead.
   const BemOptions o = unit_fluid();
@@ -404,14 +404,14 @@ TEST(Trapezoid, HaskindBothDirections) {
 }
 
 // ---------------------------------------------------------------------------------------------------------
-// Rectangle B/T = 2 (B = 2, T = 1, b = 1, A_s = 2), roll axis at the waterline centre (theory-notes §3.2)
+// Rectangle B/T = 2 (B = 2, T = 1, b = 1, A_s = 2), roll axis at the waterline centre (docs/validation.md §3)
 
 SectionGeometry rectangle() {
   // 120 panels, cosine clustering towards the corners (30 per side, 60 on the bottom).
   return {{polygon({{-1.0, 0.0}, {-1.0, -1.0}, {1.0, -1.0}, {1.0, 0.0}}, {30, 60, 30})}};
 }
 
-/// Heave added mass and damping of the rectangle, nondimensional as in theory-notes §3.2.
+/// Heave added mass and damping of the rectangle, nondimensional as in docs/validation.md §3.
 std::pair<double, double> rect_heave(const SectionGeometry& g, double Kb, const BemOptions& o) {
   const double b = 1.0, As = 2.0;
   const RadiationSolution r = solve_radiation(g, std::sqrt(Kb * o.g_m_s2 / b), o);
@@ -419,7 +419,7 @@ std::pair<double, double> rect_heave(const SectionGeometry& g, double Kb, const 
 }
 
 TEST(Rectangle, IrregularFrequencyRemoval) {
-  // theory-notes §2.4: K_1 b = (pi/2) coth(pi/2) = 1.7127 spoils heave without removal.
+  // docs/theory.md §2: K_1 b = (pi/2) coth(pi/2) = 1.7127 spoils heave without removal.
   const double K1b = 0.5 * kPi / std::tanh(0.5 * kPi);
   ASSERT_NEAR(K1b, 1.7127, 1e-4);
   const SectionGeometry g = rectangle();
@@ -465,7 +465,7 @@ TEST(Rectangle, NormalEquationsMatchQr) {
 struct RectRow {
   double omega_star, Kb, a33, b33, a22, b22, a44, b44, a24, b24;
 };
-// theory-notes §3.2 [C] reference panel method, 300 panels, 20 lid points. Normalisation: omega* = omega
+// docs/validation.md §3 [C] reference panel method, 300 panels, 20 lid points. Normalisation: omega* = omega
 // sqrt(b/g); a33/(rho A_s), b33/(rho A_s) sqrt(b/g), a44/(rho A_s b^2), b44/(rho A_s b^2) sqrt(b/g),
 // a24/(rho A_s b), b24/(rho A_s b) sqrt(b/g) (the damping columns carry the same sqrt(b/g) as b33).
 const RectRow kRect[] = {

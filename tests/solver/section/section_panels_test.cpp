@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Drifted SR108 stations through the panel preparation and the section solver: the identities of
-// theory-notes 2.5 on real asymmetric ship sections, and convergence with the panel count.
+// docs/theory.md §2 on real asymmetric ship sections, and convergence with the panel count.
 #include "solver/section/section_panels.h"
 
 #include <gtest/gtest.h>
@@ -39,7 +39,7 @@ TEST(SectionPanels, ContourKeepsEndsCornersAndArea) {
 }
 
 TEST(SectionPanels, DriftedSr108StationsMeetTheSectionIdentities) {
-  // theory-notes 2.5: a = a^T, b = b^T (reciprocity) and b_jk = rho g^2/(2 w^3) Re[A_j+ conj A_k+ + A_j- conj A_k-]
+  // docs/theory.md §2: a = a^T, b = b^T (reciprocity) and b_jk = rho g^2/(2 w^3) Re[A_j+ conj A_k+ + A_j- conj A_k-]
   // (energy), with A_j = K H_j. Tolerances as the BEM meets them on the trapezoid at 40-80 panels.
   const double rho = 1025, g = 9.81;
   BemOptions opt;

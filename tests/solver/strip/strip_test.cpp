@@ -68,7 +68,7 @@ TEST(StripBookkeeping, TrapezoidWeights) {
 }
 
 TEST(StripBookkeeping, GenericRecipeReproducesStfTable1) {
-  // Salvesen, Tuck & Faltinsen (1970) Table 1 as restated in theory-notes 2.6 (with transom terms
+  // Salvesen, Tuck & Faltinsen (1970) Table 1 as restated in docs/theory.md §3 (with transom terms
   // at x_A), against the generic recipe in strip.cpp. Sectional a, b random (symmetric).
   const double w = 1.7, u = 0.9;
   const FakeHull h = fake_hull(w, true, 7u);
@@ -137,7 +137,7 @@ TEST(StripBookkeeping, GenericRecipeReproducesStfTable1) {
 
 TEST(StripBookkeeping, TimmanNewmanWithoutTransomRandomSections) {
   // Timman & Newman (1962): A_jk(U) = A_kj(-U), B_jk(U) = B_kj(-U) without transom terms, for
-  // every pair, when the sectional matrices are symmetric (2D reciprocity, theory-notes 2.5).
+  // every pair, when the sectional matrices are symmetric (2D reciprocity, docs/theory.md §2).
   const double w = 2.3, u = 1.3;
   const FakeHull h = fake_hull(w, false, 11u);  // unsymmetric input; the option symmetrizes
   StripOptions opt;
@@ -147,7 +147,7 @@ TEST(StripBookkeeping, TimmanNewmanWithoutTransomRandomSections) {
   EXPECT_FALSE(p.transom_applied);
   EXPECT_LT(rel_diff(p.added_mass, Matrix5d(m.added_mass.transpose())), 1e-12);
   EXPECT_LT(rel_diff(p.damping, Matrix5d(m.damping.transpose())), 1e-12);
-  // with the transom terms the relation is broken, as expected (theory-notes 2.6)
+  // with the transom terms the relation is broken, as expected (docs/theory.md §3)
   const StripCoefficients pt = strip_coefficients(h.stations, h.sections, u);
   const StripCoefficients mt = strip_coefficients(h.stations, h.sections, -u);
   EXPECT_GT(rel_diff(pt.added_mass, Matrix5d(mt.added_mass.transpose())), 1e-3);
@@ -245,7 +245,7 @@ TEST(StripBookkeeping, DiffractionTransomTerm) {
 }
 
 TEST(StripBookkeeping, EncounterFrequency) {
-  // omega_e = omega - k U cos chi, k = omega^2/g (project convention; theory-notes 1.2, beta = 0)
+  // omega_e = omega - k U cos chi, k = omega^2/g (project convention; docs/theory.md §1, beta = 0)
   const WaveCondition w = make_wave_condition(2.0, 1.5, 150 * kDeg, 9.81);
   EXPECT_NEAR(w.wave_number_1_m, 4.0 / 9.81, 1e-15);
   EXPECT_NEAR(w.omega_e_rad_s, 2.0 - 4.0 / 9.81 * 1.5 * std::cos(150 * kDeg), 1e-15);
@@ -360,7 +360,7 @@ TEST(Strip, SectionalExcitationIsTheStripIntegrandPerUnitLength) {
 }
 
 TEST(SectionBem, PotentialsReproduceCoefficients) {
-  // theory-notes 2.5 in the e^{+i w t} convention: a_kj = -rho Re Int psi_j n_k dl,
+  // docs/theory.md §2 in the e^{+i w t} convention: a_kj = -rho Re Int psi_j n_k dl,
   // b_kj = rho w Im Int psi_j n_k dl (psi per unit velocity; derivation in strip.cpp (4)).
   // This pins the sign convention of the potentials that the diffraction force relies on.
   const double rho = 1025, w = 2.2;
@@ -385,7 +385,7 @@ TEST(SectionBem, PotentialsReproduceCoefficients) {
 }
 
 TEST(SectionForces, TrapezoidPrismMatchesReferenceExcitation) {
-  // theory-notes 3.2 [C] (independent reference panel method): asymmetric trapezoid
+  // docs/validation.md §3 [C] (independent reference panel method): asymmetric trapezoid
   // (-1,0) -> (-0.4,-1) -> (1,-1) -> (1,0), g = rho = 1, roll about (0,0). |X| per unit length for
   // the wave travelling to +y (our chi = +90 deg) and to -y (chi = -90 deg). A prism of length 1
   // at zero speed reduces the strip sums to the 2D section forces (FK + STF diffraction, which in
@@ -441,14 +441,14 @@ TEST(SectionForces, StfDiffractionEqualsDirectBeamSeaDiffraction) {
       const Eigen::Vector3cd mine_fk(f.froude_krylov(0), f.froude_krylov(1), f.froude_krylov(2));
       std::printf("w=%.1f dir %+d: |strip - direct| / |direct| total %.2e, FK %.2e\n", w, dir,
                   (mine - d.total).norm() / d.total.norm(), (mine_fk - d.froude_krylov).norm() / d.froude_krylov.norm());
-      EXPECT_LT((mine - d.total).norm(), 2e-3 * d.total.norm());  // BEM identities hold to ~1e-3 (theory-notes 3.1)
+      EXPECT_LT((mine - d.total).norm(), 2e-3 * d.total.norm());  // BEM identities hold to ~1e-3 (docs/validation.md §3)
       EXPECT_LT((mine_fk - d.froude_krylov).norm(), 2e-3 * d.froude_krylov.norm());
     }
   }
 }
 
 TEST(SectionForces, EnergyAndHaskindIdentityAsymmetricSection) {
-  // theory-notes 2.5: B_jj = w (|X_j(beta=0)|^2 + |X_j(beta=pi)|^2) / (2 rho g^2 zeta_a^2) for an
+  // docs/theory.md §2: B_jj = w (|X_j(beta=0)|^2 + |X_j(beta=pi)|^2) / (2 rho g^2 zeta_a^2) for an
   // asymmetric 2D body (Haskind 2D, both incidence sides), here chi = +-90 deg on a unit prism.
   const double rho = 1025, g = 9.81;
   const auto st = prism(test::trapezoid_section(0.8, 40), 1.0);
@@ -462,13 +462,13 @@ TEST(SectionForces, EnergyAndHaskindIdentityAsymmetricSection) {
       const double direct = sec[0].damping(b, b);
       std::printf("w=%.1f %-5s b = %.6g  Haskind %.6g  rel %.2e\n", w, mode_name(m), direct, haskind,
                   (haskind - direct) / direct);
-      EXPECT_NEAR(haskind, direct, 2e-3 * direct);  // theory-notes 3.1: identities to about 1e-3
+      EXPECT_NEAR(haskind, direct, 2e-3 * direct);  // docs/validation.md §3: identities to about 1e-3
     }
   }
 }
 
 TEST(SectionForces, SemicirclePrismMatchesReference) {
-  // theory-notes 3.1 [C]: semicircle, |X3|/(rho g zeta_a B) and |X2|/(rho g zeta_a K A),
+  // docs/validation.md §3 [C]: semicircle, |X3|/(rho g zeta_a B) and |X2|/(rho g zeta_a K A),
   // A = pi R^2 / 2, B = 2R, at omega* = omega sqrt(R/g) = 0.5 and 1.0.
   const double rho = 1025, g = 9.81, r = 1.0;
   const auto st = prism(test::semicircle_section(r, 80), 1.0);
@@ -480,10 +480,10 @@ TEST(SectionForces, SemicirclePrismMatchesReference) {
     const double x3 = std::abs(f.total(index(Mode::Heave))) / (rho * g * 2 * r);
     const double x2 = std::abs(f.total(index(Mode::Sway))) / (rho * g * k * area);
     std::printf("semicircle w*=%.1f |X3|* = %.4f (ref %.4f)  |X2|* = %.4f (ref %.4f)\n", ws, x3, x3ref, x2, x2ref);
-    EXPECT_NEAR(x3, x3ref, 0.01 * x3ref);  // 1-2 % suggested for an 80-panel BEM (theory-notes 3.1)
+    EXPECT_NEAR(x3, x3ref, 0.01 * x3ref);  // 1-2 % suggested for an 80-panel BEM (docs/validation.md §3)
     EXPECT_NEAR(x2, x2ref, 0.01 * x2ref);
     // Roll about the centre O: for the exact semicircle all normals pass through O and the moment
-    // vanishes (theory-notes 3.1). On the inscribed polygon the normals pass through O only at the
+    // vanishes (docs/validation.md §3). On the inscribed polygon the normals pass through O only at the
     // panel midpoints; r x n = s (linear along each panel), so the exactly integrated Froude-Krylov
     // roll moment of the polygon is O(h^2): check that it is small and halves the panel length
     // -> quarter the moment (the diffraction part uses midpoint normals and psi_4 = 0 there).
@@ -500,7 +500,7 @@ TEST(SectionForces, SemicirclePrismMatchesReference) {
 
 TEST(StripPhysics, TimmanNewmanBoxAndAsymmetricBarge) {
   // Timman & Newman (1962), J. Ship Res. 5(4): without transom terms A_jk(U) = A_kj(-U) and
-  // B_jk(U) = B_kj(-U) (theory-notes 2.6, 4 item 9), for every pair, with real section data.
+  // B_jk(U) = B_kj(-U) (docs/theory.md §3, 4 item 9), for every pair, with real section data.
   const double rho = 1025, u = 1.2, w = 3.1;
   StripOptions so = strip_options(rho);
   so.transom_terms = false;
@@ -556,7 +556,7 @@ using Vector5d = Eigen::Matrix<double, 5, 1>;
 /// Section area of a station. @param[in] s station
 double test_section_area(const StripStation& s) { return section_properties(s.geometry).area_m2; }
 
-/// |RAO| minus its long-wave limit (theory-notes 4 item 2) per mode; roll excluded (0).
+/// |RAO| minus its long-wave limit (docs/validation.md §4 item 2) per mode; roll excluded (0).
 /// @param[in] rao RAOs @param[in] s |sin chi| @param[in] c |cos chi|
 Vector5d motion_deviation(const Vector5cd& rao, double s, double c) {
   Vector5d d;
@@ -579,7 +579,7 @@ double displaced_water_gyradius(const std::vector<StripStation>& st) {
 }
 
 TEST(StripPhysics, LongWavesHeadSeas) {
-  // theory-notes 4 item 1: head seas, any speed, heave -> 1 and pitch/(kA) -> 1; at lambda/L = 20
+  // docs/validation.md §4 item 1: head seas, any speed, heave -> 1 and pitch/(kA) -> 1; at lambda/L = 20
   // within 2 % (heave) and 3 % (pitch).
   // Sharper, derived for this strip formulation at U = 0 (k -> 0, fore-aft symmetric hull):
   // F5 -> -i k rho g Int x^2 B dx (FK; the diffraction and inertia terms are O(k^2)), so
@@ -612,7 +612,7 @@ TEST(StripPhysics, LongWavesHeadSeas) {
 }
 
 TEST(StripPhysics, LongWavesZeroSpeedHeadings) {
-  // theory-notes 4 item 2 (zero speed, heading chi): heave -> 1, sway/A -> |sin chi|,
+  // docs/validation.md §4 item 2 (zero speed, heading chi): heave -> 1, sway/A -> |sin chi|,
   // pitch/(kA) -> |cos chi|, yaw/(kA) -> |sin chi cos chi|, at lambda/L = 20 within 2 % (heave,
   // sway) and 3 % (pitch, yaw). Sway and yaw have no restoring, so the hull follows the water
   // particles only with the displaced water's inertia: derived here, yaw/(kA) -> |sin chi cos chi|
@@ -655,7 +655,7 @@ TEST(StripPhysics, LongWavesZeroSpeedHeadings) {
 }
 
 TEST(StripPhysics, SymmetricHullHeadSeasHasNoLateralMotion) {
-  // Port/starboard symmetric hull in head seas: sway, roll, yaw vanish by symmetry (theory-notes 4
+  // Port/starboard symmetric hull in head seas: sway, roll, yaw vanish by symmetry (docs/validation.md §4
   // item 3 with the roles of the planes exchanged); the only asymmetry left is sin(180 deg) = 1.2e-16.
   const HullCase c = wigley_long_wave_case();
   for (double fn : {0.0, 0.3}) {
@@ -672,7 +672,7 @@ TEST(StripPhysics, SymmetricHullHeadSeasHasNoLateralMotion) {
 }
 
 TEST(StripPhysics, BeamSeasForeAftSymmetricHullHasNoPitchOrYaw) {
-  // theory-notes 4 item 3: beam seas, U = 0, fore-aft symmetric hull: pitch = yaw = 0.
+  // docs/validation.md §4 item 3: beam seas, U = 0, fore-aft symmetric hull: pitch = yaw = 0.
   const HullCase c = wigley_long_wave_case();
   const Solved s = solve_case(c, std::sqrt(9.81 * 2 * M_PI / 3.0), 0.0, 90 * kDeg);
   const Vector5cd rao = s.resp.rao();
@@ -686,7 +686,7 @@ TEST(StripPhysics, BeamSeasForeAftSymmetricHullHasNoPitchOrYaw) {
 TEST(StripPhysics, MirroredAsymmetricHullMirrorsTheResponse) {
   // Port/starboard bookkeeping: mirroring every section (y -> -y) and the heading (chi -> -chi)
   // must leave heave and pitch unchanged and flip the sign of sway, roll and yaw
-  // (theory-notes 3.2 mirror test, 4 item 5), with speed and transom terms on.
+  // (docs/validation.md §3 mirror test, 4 item 5), with speed and transom terms on.
   std::vector<StripStation> st, mst;
   for (double x : test::symmetric_stations(2.0, 11)) {
     const double sc = 0.5 + 0.5 * std::cos(0.5 * M_PI * x);
@@ -732,7 +732,7 @@ TEST(StripPhysics, SolverRollAxisDoesNotMatter) {
 }
 
 TEST(StripPhysics, LongWavesBeamSeasRoll) {
-  // theory-notes 4 item 2: roll/(kA) -> |sin chi| far below roll resonance. Quasi-statically the
+  // docs/validation.md §4 item 2: roll/(kA) -> |sin chi| far below roll resonance. Quasi-statically the
   // roll is amplified by about 1/(1 - (w/w_n)^2); with w_n ~ 6.5 rad/s this is < 1.3 % for
   // lambda/L >= 20. Tolerance 3 %.
   const HullCase c = wigley_long_wave_case();
@@ -798,12 +798,12 @@ TEST(StripPhysics, RollNaturalPeriodOfWigley) {
 }
 
 TEST(StripPhysics, WigleyIIIAgainstJournee1992) {
-  // Journee (1992), TU Delft report 909, as transcribed in theory-notes 3.3: Wigley III,
+  // Journee (1992), TU Delft report 909, as transcribed in docs/validation.md §4: Wigley III,
   // L = 3, B = 0.3, d = 0.1875, eta = (1 - zeta^2)(1 - xi^2)(1 + 0.2 xi^2), KG = 0.170 m,
   // kyy = 0.25 L, fresh water. Zero speed, head waves, heave z'' = z/A and theta'' = theta L/(2 pi A).
   // Assert only a loose band: |computed - measured| <= 0.15 (strip theory versus a model test at
   // zero speed, where the 3D end effects the strips ignore are largest; a 3D panel code reproduces
-  // the table within 15 % heave and 25 % pitch, theory-notes 3.3).
+  // the table within 15 % heave and 25 % pitch, docs/validation.md §4).
   const double rho = 1000, length = 3.0;
   HullCase c = floating_case(test::wigley_hull(length, 0.3, 0.1875, 0.2, 41, 30), rho, 0.170 - 0.1875, 0.35 * 0.3, 0.25 * length,
                              0.25 * length);
