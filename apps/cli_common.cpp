@@ -4,6 +4,7 @@
 #include <fmt/core.h>
 
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "geometry/design_frame.h"
@@ -21,6 +22,12 @@ void FrameArgs::add_to(CLI::App& cmd) {
   cmd.add_option("--accept-defects", accept_defects,
                  "mesh defects to take as warnings, comma-separated (" + kinds + "): only when they cannot change the answer")
       ->delimiter(',');
+}
+
+std::string num10(double v) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.10g", v);
+  return b;
 }
 
 Eigen::Vector3d parse_triple(const std::string& text, const std::string& option) {

@@ -49,6 +49,9 @@ void warn_design_frame(const std::string& path, const TriangleMesh& mesh, const 
 /// @throws InputError unless exactly one is given, or when the draft is not positive
 double waterline_from_args(double draft, double waterline_z);
 
+/// A number as the CSV files and messages write it: 10 significant digits (%.10g).
+std::string num10(double v);
+
 /// Parse "a,b,c" into three finite numbers. @throws InputError naming the option.
 Eigen::Vector3d parse_triple(const std::string& text, const std::string& option);
 

@@ -16,12 +16,6 @@ namespace {
 
 const char* kModes[5] = {"sway", "heave", "roll", "pitch", "yaw"};
 
-std::string g17(double v) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.10g", v);
-  return b;
-}
-
 /// A 5x5 matrix as rows (sway, heave, roll, pitch, yaw), for summary.json.
 nlohmann::json matrix_json(const Matrix5d& m) {
   nlohmann::json rows = nlohmann::json::array();
@@ -61,9 +55,9 @@ void write_tables(const SeakeepingResults& res, const SolveReport& scales, const
             // The phase of a response that is round-off (a sway of 1e-14 in head seas at beta = 0) is noise:
             // below kPhaseFloor of the wave's largest nondimensional response it is written as 0.
             const double phase = nondim > kPhaseFloor * largest ? std::arg(v) * 180 / M_PI : 0.0;
-            o << g17(beta_deg) << "," << g17(chi) << "," << g17(r.froude) << "," << g17(speed) << "," << g17(w) << ","
-              << g17(r.omega_e_rad_s) << "," << g17(r.wavelength_over_lpp) << "," << frame << "," << kModes[j] << ","
-              << g17(std::abs(v)) << "," << g17(phase) << "," << g17(nondim) << "\n";
+            o << num10(beta_deg) << "," << num10(chi) << "," << num10(r.froude) << "," << num10(speed) << "," << num10(w) << ","
+              << num10(r.omega_e_rad_s) << "," << num10(r.wavelength_over_lpp) << "," << frame << "," << kModes[j] << ","
+              << num10(std::abs(v)) << "," << num10(phase) << "," << num10(nondim) << "\n";
           };
           for (const char* frame : {"travel", "hull"}) {
             const Vector5cd& m = frame[0] == 't' ? r.motion_travel : r.motion_hull;
@@ -78,8 +72,8 @@ void write_tables(const SeakeepingResults& res, const SolveReport& scales, const
           if (coef_done.insert({speed, r.omega_e_rad_s}).second)
             for (int i = 0; i < 5; ++i)
               for (int j = 0; j < 5; ++j)
-                coef << g17(beta_deg) << "," << g17(r.froude) << "," << g17(speed) << "," << g17(r.omega_e_rad_s) << "," << kModes[i]
-                     << "," << kModes[j] << "," << g17(r.added_mass(i, j)) << "," << g17(r.damping(i, j)) << "\n";
+                coef << num10(beta_deg) << "," << num10(r.froude) << "," << num10(speed) << "," << num10(r.omega_e_rad_s) << "," << kModes[i]
+                     << "," << kModes[j] << "," << num10(r.added_mass(i, j)) << "," << num10(r.damping(i, j)) << "\n";
         }
   }
   write_file_atomic((dir / "raos.csv").string(), raos.str());

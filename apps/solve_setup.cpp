@@ -9,10 +9,6 @@
 #include "geometry/atomic_file.h"
 
 namespace driftstrip::app {
-namespace {
-std::string g17(double v) { return fmt::format("{:.10g}", v); }
-}  // namespace
-
 MassProperties case_mass_properties(const SolveCase& c, double volume, const Eigen::Vector3d& cob) {
   return mass_from_gyradii(c.mass_kg.value_or(c.fluid.rho_kg_m3 * volume),
                            Eigen::Vector3d(c.lcg_m.value_or(cob.x()), 0.0, c.kg_m - c.draft_m),  // z_G from the waterline
@@ -42,11 +38,11 @@ PreparedCase prepare_case(const SolveCase& c, int threads) {
     if (c.drift_deg.size() != 1 || c.drift_deg[0] != t.drift_deg) {
       if (!(c.drift_deg.size() == 1 && c.drift_deg[0] == 0.0))  // 0 is the default: take the table's
         throw InputError(c.case_path + ": [conditions] drift_deg: the offset table " + c.offsets_path + " is cut at " +
-                         g17(t.drift_deg) + " deg; give drift_deg = [" + g17(t.drift_deg) + "] or a mesh");
+                         num10(t.drift_deg) + " deg; give drift_deg = [" + num10(t.drift_deg) + "] or a mesh");
     }
     sc.drift_deg = {t.drift_deg};
     if (std::abs(t.draft_m - c.draft_m) > 1e-6 * c.draft_m)
-      throw InputError(c.case_path + ": [hull] draft_m = " + g17(c.draft_m) + " m, but the offset table is cut at " + g17(t.draft_m) +
+      throw InputError(c.case_path + ": [hull] draft_m = " + num10(c.draft_m) + " m, but the offset table is cut at " + num10(t.draft_m) +
                        " m");
     sc.hydro_hull = table_hydrostatics_hull(t, c.fluid);
     for (const auto& st : t.stations) {
@@ -82,15 +78,15 @@ PreparedCase prepare_case(const SolveCase& c, int threads) {
   const double z_g = c.kg_m - c.draft_m;                // centre of gravity from the waterline
   pc.gm_m = transverse_metacentric_height(hd, z_g);
   if (!(pc.gm_m > 0))
-    throw UnusableInputError(c.where("mass", "kg_m") + " = " + g17(c.kg_m) + " m is at or above the transverse metacentre (KM = " +
-                             g17(pc.gm_m + c.kg_m) + " m above the baseline): the ship is unstable (GM = " + g17(pc.gm_m) + " m)");
+    throw UnusableInputError(c.where("mass", "kg_m") + " = " + num10(c.kg_m) + " m is at or above the transverse metacentre (KM = " +
+                             num10(pc.gm_m + c.kg_m) + " m above the baseline): the ship is unstable (GM = " + num10(pc.gm_m) + " m)");
   sc.mass_hull = case_mass_properties(c, volume, cob);
   if (c.mass_kg) {
     // with a mass other than rho V the roll restoring is rho g (int y^2 dA + V z_B) - m g z_G
     const double c44 = hydrostatic_restoring(hd, sc.mass_hull)(2, 2);
     if (!(c44 > 0))
-      throw UnusableInputError(c.where("mass", "mass_kg") + " = " + g17(*c.mass_kg) + " kg with kg_m = " + g17(c.kg_m) +
-                               " m leaves no roll restoring (C44 = " + g17(c44) + " N m): the ship is unstable");
+      throw UnusableInputError(c.where("mass", "mass_kg") + " = " + num10(*c.mass_kg) + " kg with kg_m = " + num10(c.kg_m) +
+                               " m leaves no roll restoring (C44 = " + num10(c44) + " N m): the ship is unstable");
     if (std::abs(*c.mass_kg / (c.fluid.rho_kg_m3 * volume) - 1) > 0.01)
       fmt::print(stderr, "warning: mass_kg differs from rho V = {:.6g} kg by more than 1 %: the ship does not float at the given draft\n",
                  c.fluid.rho_kg_m3 * volume);
