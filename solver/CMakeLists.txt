@@ -6,6 +6,7 @@
 add_library(solver STATIC
   section/complex_expint.cpp
   section/green2d.cpp
+  section/green_function.cpp
   section/section_bem.cpp
   section/section_panels.cpp
   section/section_properties.cpp

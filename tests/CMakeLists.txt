@@ -33,6 +33,7 @@ target_link_libraries(fuzz_corpus_tests PRIVATE driftstrip_case geometry_core)
 driftstrip_test(solver_tests
   solver/section/complex_expint_test.cpp
   solver/section/green2d_test.cpp
+  solver/section/green_function_test.cpp
   solver/section/section_bem_test.cpp
   solver/section/section_panels_test.cpp
   solver/strip/strip_test.cpp

@@ -3,6 +3,7 @@
 #include "solver/section/section_bem.h"
 
 #include "solver/section/green2d.h"
+#include "solver/section/green_function.h"
 #include "geometry/segment_sweep.h"
 #include "solver/section/detail/exp_moments.h"
 #include "solver/section/detail/panel_rows.h"
@@ -227,76 +228,24 @@ struct InternalSolution {
 // ------------------------------------------------------------------------------------------------------
 // SectionSolver: geometry-only (frequency-independent) data cached per section
 
-/// Geometry stage (detail::geometry_row) of a set of field points against every piece.
-struct RowBlock {
-  std::vector<Vector2d> points;
-  int node_stride = 0, panel_stride = 0;    ///< total nodes, total panels
-  std::vector<double> half_log_r3, arg_mZ;  ///< rows x nodes
-  std::vector<double> sg, dg;               ///< rows x panels
-};
-
 struct SectionSolver::Impl {
   BemOptions opt;
   Discretisation disc;
-  std::vector<detail::PolylineFrames> frames;  ///< per piece
-  std::vector<int> node_offset;                ///< per piece, first node in the row arrays
-  int total_nodes = 0;
-  RowBlock body;                                        ///< panel midpoints (self panels set)
-  std::map<std::pair<std::size_t, int>, RowBlock> lid;  ///< (piece, M) -> lid rows of that piece
+  std::unique_ptr<GreenFunction> green;                 ///< the kernel seam (green_function.h)
+  std::unique_ptr<GreenFunction::Rows> body;            ///< panel midpoints (self panels set)
+  std::map<std::pair<std::size_t, int>, std::unique_ptr<GreenFunction::Rows>> lid;  ///< (piece, M) -> lid rows
   detail::SplitRows scratch_A, scratch_S;               ///< influence matrices of the last solve (reused storage)
 
-  /// Fills the geometry stage of `points`; row r is the midpoint of panel self[r] (global index) or -1.
-  RowBlock make_rows(std::vector<Vector2d> points, const std::vector<int>& self) const {
-    RowBlock b;
-    b.points = std::move(points);
-    b.node_stride = total_nodes;
-    b.panel_stride = static_cast<int>(disc.panels.size());
-    const std::size_t R = b.points.size();
-    b.half_log_r3.resize(R * b.node_stride);
-    b.arg_mZ.resize(R * b.node_stride);
-    b.sg.resize(R * b.panel_stride);
-    b.dg.resize(R * b.panel_stride);
-    for (std::size_t r = 0; r < R; ++r) {
-      for (std::size_t pc = 0; pc < frames.size(); ++pc) {
-        const int j0 = disc.first_panel[pc];
-        const int sp = (self[r] >= j0 && self[r] < j0 + frames[pc].panel_count()) ? self[r] - j0 : -1;
-        const std::size_t no = r * b.node_stride + node_offset[pc], po = r * b.panel_stride + j0;
-        detail::geometry_row(frames[pc], b.points[r], sp, &b.half_log_r3[no], &b.arg_mZ[no], &b.sg[po], &b.dg[po]);
-      }
-    }
-    return b;
-  }
-
   /// @return the cached lid rows of piece pc with M points (computed on first use).
-  const RowBlock& lid_rows(std::size_t pc, int M) {
+  const GreenFunction::Rows& lid_rows(std::size_t pc, int M) {
     const auto key = std::make_pair(pc, M);
     auto it = lid.find(key);
-    if (it == lid.end()) {
-      it = lid.emplace(key, make_rows(lid_points(disc, pc, M), std::vector<int>(M, -1))).first;
-    }
-    return it->second;
+    if (it == lid.end()) it = lid.emplace(key, green->rows(lid_points(disc, pc, M), std::vector<int>(M, -1))).first;
+    return *it->second;
   }
 
   InternalSolution solve(double omega, const std::vector<int>& directions);
 };
-
-namespace {
-
-/// Wave stage of a row block into rows [row0, row0 + rows) of A (double layer) and S (single layer).
-void wave_rows(const SectionSolver::Impl& s, const RowBlock& b, const std::vector<detail::PolylineWave>& waves, int row0,
-               SplitRows& A, SplitRows& S) {
-  for (std::size_t r = 0; r < b.points.size(); ++r) {
-    const int i = row0 + static_cast<int>(r);
-    for (std::size_t pc = 0; pc < s.frames.size(); ++pc) {
-      const int j0 = s.disc.first_panel[pc];
-      const std::size_t no = r * b.node_stride + s.node_offset[pc], po = r * b.panel_stride + j0;
-      detail::wave_row(s.frames[pc], waves[pc], b.points[r], &b.half_log_r3[no], &b.arg_mZ[no], &b.sg[po], &b.dg[po],
-                       S.row_re(i) + j0, S.row_im(i) + j0, A.row_re(i) + j0, A.row_im(i) + j0);
-    }
-  }
-}
-
-}  // namespace
 
 /// Assembles the influence matrices and solves all problems at once.
 /// Rows: N body collocation points (c = pi) then the lid points (c = 0); columns: panels.
@@ -323,7 +272,7 @@ InternalSolution SectionSolver::Impl::solve(double omega, const std::vector<int>
   sol.disc = &disc;
   sol.directions = directions;
   const Discretisation& d = disc;
-  std::vector<const RowBlock*> lid_blocks;
+  std::vector<const GreenFunction::Rows*> lid_blocks;
   for (std::size_t pc = 0; pc < d.nodes.size(); ++pc) {
     const int Mp = lid_count(d, pc, K, opt);
     if (Mp > 0) {
@@ -338,7 +287,8 @@ InternalSolution SectionSolver::Impl::solve(double omega, const std::vector<int>
   // Normal velocities: radiation n_j at midpoints (exact panel averages: n is constant on a panel and n_4 is
   // linear); diffraction -d(phi_0)/dn averaged exactly over each panel, with phi_0 = -i (g/omega)
   // e^{Kz + i s K y} (docs/theory.md §2), so d(phi_0)/dn = K (n_z + i s n_y) phi_0.
-  sol.moments = panel_moments(d.panels, K, frames.front().isa);
+  const KernelIsa isa = green->isa();
+  sol.moments = panel_moments(d.panels, K, isa);
   sol.normal_velocity.resize(N, 3);
   SplitCols Vn;
   Vn.resize(N, nrhs);
@@ -358,25 +308,22 @@ InternalSolution SectionSolver::Impl::solve(double omega, const std::vector<int>
     }
   }
 
-  // Influence coefficients: the cached geometry stage plus the wave stage, one field point (row) at a time;
-  // E1 is evaluated once per (row, node).
-  std::vector<detail::PolylineWave> waves;
-  waves.reserve(frames.size());
-  for (const auto& f : frames) waves.push_back(detail::make_wave(f, K));
+  // Influence coefficients: the cached frequency-independent stage plus the wave stage of the Green function,
+  // one field point (row) at a time (for the deep-water kernel E1 is evaluated once per (row, node)).
+  green->set_wave_number(K);
   // Every entry is written below (each row, every piece's panels): the solver's scratch is reused.
   SplitRows& A = scratch_A;
   SplitRows& S = scratch_S;
   A.reshape_for_overwrite(N + M, N);
   S.reshape_for_overwrite(N + M, N);
-  wave_rows(*this, body, waves, 0, A, S);
+  green->wave_rows(*body, 0, A, S);
   int row0 = N;
-  for (const RowBlock* b : lid_blocks) {
-    wave_rows(*this, *b, waves, row0, A, S);
+  for (const GreenFunction::Rows* b : lid_blocks) {
+    green->wave_rows(*b, row0, A, S);
     row0 += static_cast<int>(b->points.size());
   }
   for (int i = 0; i < N; ++i) A.row_re(i)[i] += kPi;
   SplitCols B;
-  const KernelIsa isa = frames.front().isa;
   detail::times(S, Vn, kRad, B, isa);
 
   sol.phi.resize(N, nrhs);
@@ -605,18 +552,19 @@ SectionSolver::SectionSolver(const SectionGeometry& g, const BemOptions& opt) : 
   Impl& s = *impl_;
   s.opt = opt;
   s.disc = discretise(g);
-  for (std::size_t pc = 0; pc < s.disc.nodes.size(); ++pc) {
-    s.node_offset.push_back(s.total_nodes);
-    s.total_nodes += static_cast<int>(s.disc.nodes[pc].size());
-    s.frames.push_back(detail::make_frames(s.disc.nodes[pc], s.disc.normals[pc], opt.kernels));
-  }
+  PanelledPieces pieces;
+  pieces.nodes = s.disc.nodes;
+  pieces.normals = s.disc.normals;
+  pieces.first_panel = s.disc.first_panel;
+  pieces.panel_count = static_cast<int>(s.disc.panels.size());
+  s.green = make_green_function(opt.green_function, pieces, opt.kernels);
   std::vector<Vector2d> mid;
   std::vector<int> self;
   for (std::size_t j = 0; j < s.disc.panels.size(); ++j) {
     mid.push_back(s.disc.panels[j].midpoint);
     self.push_back(static_cast<int>(j));
   }
-  s.body = s.make_rows(std::move(mid), self);
+  s.body = s.green->rows(std::move(mid), self);
 }
 
 SectionSolver::~SectionSolver() = default;

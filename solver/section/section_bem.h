@@ -16,6 +16,7 @@
 // is Re(X e^{+i omega t}) (the STF 1970 / seakeeping convention). Real results (a, b, |A|) are unaffected.
 #pragma once
 
+#include "solver/section/green_function.h"
 #include "solver/section/kernel_isa.h"
 #include "solver/waves/waves.h"
 
@@ -57,6 +58,8 @@ struct BemOptions : Fluid {
   /// Added: instruction set of the panel kernels (results agree to rounding, ~1e-13 relative; the tests
   /// compare the two). kAutomatic: AVX2 + FMA where the CPU has them.
   KernelIsa kernels = KernelIsa::kAutomatic;
+  /// The Green function of the section problem (green_function.h): the deep-water pulsating source.
+  GreenFunctionKind green_function = GreenFunctionKind::DeepWater;
 };
 
 /// One straight panel. normal points out of the body into the fluid: for the prescribed point order
