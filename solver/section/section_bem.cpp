@@ -107,7 +107,7 @@ Discretisation discretise(const SectionGeometry& g) {
   Discretisation d;
   for (const SectionContour& piece : g.pieces) {
     std::vector<Vector2d> P = piece.points;
-    if (piece.closed) {
+    if (piece.submerged) {
       P.push_back(P.front());  // the closing panel: the node polyline ends where it starts
     } else {
       P.front().y() = 0.0;  // validated to be within 1e-9 size of z = 0: make it exact
@@ -128,8 +128,8 @@ Discretisation discretise(const SectionGeometry& g) {
     }
     const double ys = std::min(P.front().x(), P.back().x()), ye = std::max(P.front().x(), P.back().x());
     d.wl_start.push_back(ys);
-    d.wl_beam.push_back(piece.closed ? 0.0 : ye - ys);
-    d.closed.push_back(piece.closed);
+    d.wl_beam.push_back(piece.submerged ? 0.0 : ye - ys);
+    d.closed.push_back(piece.submerged);
     d.nodes.push_back(P);
     d.normals.push_back(normals);
   }
@@ -465,7 +465,7 @@ void validate_section(const SectionGeometry& g) {
   for (std::size_t pc = 0; pc < g.pieces.size(); ++pc) {
     const auto& P = g.pieces[pc].points;
     const std::string where = "piece " + std::to_string(pc);
-    const bool closed = g.pieces[pc].closed;
+    const bool closed = g.pieces[pc].submerged;
     for (std::size_t i : {std::size_t(0), P.size() - 1}) {
       if (closed) break;
       if (std::abs(P[i].y()) > tol) {

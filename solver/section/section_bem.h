@@ -16,6 +16,7 @@
 // is Re(X e^{+i omega t}) (the STF 1970 / seakeeping convention). Real results (a, b, |A|) are unaffected.
 #pragma once
 
+#include "geometry/offset_table.h"
 #include "solver/section/green_function.h"
 #include "solver/section/kernel_isa.h"
 #include "solver/waves/waves.h"
@@ -31,13 +32,11 @@ namespace driftstrip {
 /// One wetted piece of a 2D section contour, (y, z) in metres, y to port, z up, z <= 0.
 /// Ordered from the starboard waterline point round the keel to the port waterline point;
 /// first and last points have z == 0.
-struct SectionContour {
-  std::vector<Eigen::Vector2d> points;
-  /// A fully submerged piece (a bulb cut clear of the surface, a sonar dome): a closed contour,
-  /// counter-clockwise in (y, z), first point not repeated, every point below z = 0. It gets no
-  /// interior waterline points (a submerged body has no irregular frequencies).
-  bool closed = false;
-};
+/// One wetted contour of a section: the offset table's SectionPiece (geometry/offset_table.h), one type from
+/// the cut to the solver. A `submerged` piece (a bulb cut clear of the surface, a sonar dome) is a closed
+/// contour, counter-clockwise in (y, z), first point not repeated, every point below z = 0; it gets no
+/// interior waterline points (a submerged body has no irregular frequencies).
+using SectionContour = SectionPiece;
 
 /// All wetted pieces of one station (usually one). Solved together in one system.
 struct SectionGeometry {

@@ -92,7 +92,7 @@ SectionContour closed_panel_contour(const SectionPiece& piece, int panels) {
   std::vector<double> s(n + 1, 0.0);
   for (std::size_t i = 0; i < n; ++i) s[i + 1] = s[i] + (p[(i + 1) % n] - p[i]).norm();
   SectionContour c;
-  c.closed = true;
+  c.submerged = true;
   std::size_t seg = 0;
   for (int q = 0; q < panels; ++q) {
     const double t = s[n] * q / panels;

@@ -21,7 +21,7 @@ SectionProperties section_properties(const SectionGeometry& g) {
       cy6 += (a.x() + b.x()) * cr;
       cz6 += (a.y() + b.y()) * cr;
     }
-    if (piece.closed) continue;  // submerged: volume only, no waterplane
+    if (piece.submerged) continue;  // submerged: volume only, no waterplane
     const double yf = p.front().x(), yl = p.back().x();
     const double tol = 1e-9 * std::max(1.0, std::abs(yl - yf));
     if (std::abs(p.front().y()) > tol || std::abs(p.back().y()) > tol)

@@ -126,7 +126,7 @@ StationContour station_contour(const SectionGeometry& g) {
   for (const auto& piece : g.pieces) {
     const std::size_t base = c.nodes.size(), np = piece.points.size();
     c.nodes.insert(c.nodes.end(), piece.points.begin(), piece.points.end());
-    const std::size_t segments = np - (piece.closed ? 0 : 1);
+    const std::size_t segments = np - (piece.submerged ? 0 : 1);
     for (std::size_t i = 0; i < segments; ++i) {
       ContourSegment s;
       s.node0 = base + i;

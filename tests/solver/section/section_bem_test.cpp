@@ -658,7 +658,7 @@ TEST(SectionSolver, Avx2KernelsAgreeWithScalarReference) {
   vec.kernels = KernelIsa::kAvx2;
   SectionGeometry g{{polygon({{-1.0, 0.0}, {-0.4, -1.0}, {1.0, -1.0}, {1.0, 0.0}}, {13, 17, 11})}};
   SectionContour bulb;
-  bulb.closed = true;
+  bulb.submerged = true;
   for (int i = 0; i < 15; ++i) {
     const double th = 2.0 * kPi * i / 15;
     bulb.points.emplace_back(2.0 + 0.3 * std::cos(th), -0.8 + 0.3 * std::sin(th));

@@ -125,7 +125,7 @@ namespace {
 
 SectionContour submerged_circle(double R, double depth, int n) {
   SectionContour c;
-  c.closed = true;
+  c.submerged = true;
   for (int i = 0; i < n; ++i) {
     const double t = 2 * M_PI * i / n;  // counter-clockwise in (y, z)
     c.points.emplace_back(R * std::cos(t), -depth + R * std::sin(t));
@@ -182,7 +182,7 @@ TEST(SubmergedPieces, HullWithABulbSolvesInOneSystem) {
   st.pieces.push_back(bulb);
   const SectionGeometry g = station_geometry(st, 80);
   ASSERT_EQ(g.pieces.size(), 2u);
-  EXPECT_TRUE(g.pieces[1].closed);
+  EXPECT_TRUE(g.pieces[1].submerged);
   BemOptions opt;
   const double w = 2.0;
   const RadiationSolution r = solve_radiation(g, w, opt);
