@@ -30,6 +30,23 @@ find_package(Threads REQUIRED)
 find_package(ZLIB REQUIRED)
 
 add_compile_options(-Wall -Wextra)
+
+# Python bindings (python/) when Debian's python3-dev, pybind11-dev and numpy are there (scripts/setup.sh installs
+# them). Every static library then goes into the extension module too, so it is compiled position-independent;
+# -fno-semantic-interposition keeps calls between its own functions direct, as in the executable.
+option(DRIFTSTRIP_BUILD_PYTHON "Build the Python module driftstrip (pybind11)" ON)
+if(DRIFTSTRIP_BUILD_PYTHON)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Debian's python3, whose numpy and xarray the module uses")
+  find_package(Python3 COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 CONFIG QUIET)
+  if(Python3_FOUND AND pybind11_FOUND)
+    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+    add_compile_options(-fno-semantic-interposition)
+  else()
+    message(STATUS "driftstrip: python3-dev or pybind11-dev not found: the Python module is not built")
+    set(DRIFTSTRIP_BUILD_PYTHON OFF)
+  endif()
+endif()
 if(DRIFTSTRIP_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "DRIFTSTRIP_BUILD_FUZZERS needs clang: -DCMAKE_CXX_COMPILER=clang++")
@@ -46,6 +63,9 @@ add_subdirectory(geometry)
 add_subdirectory(solver)
 add_subdirectory(solver/pipeline)
 add_subdirectory(apps)
+if(DRIFTSTRIP_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(DRIFTSTRIP_BUILD_TESTS)
   enable_testing()

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "geometry/design_frame.h"
+#include "geometry/hull_loading.h"
 #include "geometry/mesh_check.h"
 
 namespace driftstrip::app {
@@ -56,18 +57,10 @@ MeshFrame FrameArgs::frame() const {
 }
 
 TriangleMesh load_hull(const std::string& path, const FrameArgs& frame, std::optional<double> waterline_z) {
-  LoadedMesh lm = load_mesh(path, frame.frame());
-  MeshCheckOptions copt;
-  copt.waterline_z_m = waterline_z;
-  copt.accept = frame.accept_defects;
-  const MeshReport r = check_mesh(lm.mesh, copt);
-  for (const auto& w : r.warnings) fmt::print(stderr, "warning: {}: {}\n", path, w);
-  if (!r.errors.empty()) {
-    std::string all;
-    for (const auto& e : r.errors) all += (all.empty() ? "" : "; ") + e;
-    throw UnusableInputError(path + ": " + all + " (run 'driftstrip check " + path + "' for the full report)");
-  }
-  return std::move(lm.mesh);
+  std::vector<std::string> warnings;
+  TriangleMesh mesh = load_checked_hull(path, frame.frame(), frame.accept_defects, waterline_z, &warnings);
+  for (const auto& w : warnings) fmt::print(stderr, "warning: {}: {}\n", path, w);
+  return mesh;
 }
 
 void warn_design_frame(const std::string& path, const TriangleMesh& mesh, const Hydrostatics& h, bool lpp_given) {

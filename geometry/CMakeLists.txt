@@ -20,8 +20,8 @@ target_link_libraries(geometry_core PUBLIC Eigen3::Eigen)
 add_library(geometry_io STATIC mesh_io.cpp)
 target_link_libraries(geometry_io PUBLIC geometry_core PRIVATE assimp::assimp ZLIB::ZLIB)
 
-add_library(geometry_cgal STATIC mesh_check.cpp slicing.cpp)
-target_link_libraries(geometry_cgal PUBLIC geometry_core PRIVATE CGAL::CGAL)
+add_library(geometry_cgal STATIC mesh_check.cpp slicing.cpp hull_loading.cpp)
+target_link_libraries(geometry_cgal PUBLIC geometry_core geometry_io PRIVATE CGAL::CGAL)
 # GCC 12's -Wmaybe-uninitialized fires inside Boost.Graph's adjacency_list as inlined by CGAL's slicer:
 # a middle-end warning that the system-header rule does not silence, about code that is not ours.
 set_source_files_properties(slicing.cpp mesh_check.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")

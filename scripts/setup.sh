@@ -4,7 +4,8 @@
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 packages=(build-essential cmake ninja-build ccache pkg-config libcgal-dev libassimp-dev libeigen3-dev
-          libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev libtomlplusplus-dev libfmt-dev zlib1g-dev gzip)
+          libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev libtomlplusplus-dev libfmt-dev zlib1g-dev gzip
+          python3 python3-dev pybind11-dev python3-numpy python3-xarray python3-netcdf4 python3-pytest python3-matplotlib)
 # scripts/test.sh also needs Debian's chromium (headless) to look at the HTML output as a browser shows it.
 [ "${DRIFTSTRIP_TEST_TOOLS:-0}" = 1 ] && packages+=(chromium)
 missing=()
@@ -27,3 +28,10 @@ cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
 targets=()
 for t in "$@"; do targets+=(--target "$t"); done
 cmake --build "$build" --parallel "$(nproc)" "${targets[@]}"
+# `import driftstrip` for Debian's python3: a .pth file in its site folder names the built package. Only as root and
+# only on Debian's own python3 (a virtual environment or another interpreter is left alone).
+if [ -f "$build/python/driftstrip/__init__.py" ] && [ "$(id -u)" -eq 0 ] && [ -x /usr/bin/python3 ]; then
+  site=$(/usr/bin/python3 -c 'import sysconfig; print(sysconfig.get_path("purelib", "posix_local") if "posix_local" in sysconfig.get_scheme_names() else "")' 2>/dev/null || true)
+  [ -n "$site" ] || site=/usr/local/lib/python3/dist-packages
+  mkdir -p "$site" && echo "$build/python" > "$site/driftstrip.pth"
+fi

@@ -43,3 +43,11 @@ target_link_libraries(solver_tests PRIVATE solver geometry_io geometry_cgal)
 
 driftstrip_test(pipeline_tests solver/pipeline/seakeeping_case_test.cpp solver/pipeline/wigley_validation_test.cpp)
 target_link_libraries(pipeline_tests PRIVATE seakeeping_pipeline geometry_io)
+
+# The Python module (python/): pytest through ctest, with the module on PYTHONPATH.
+if(DRIFTSTRIP_BUILD_PYTHON)
+  add_test(NAME Python.driftstrip COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(Python.driftstrip PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;DRIFTSTRIP_SOURCE_DIR=${PROJECT_SOURCE_DIR};DRIFTSTRIP_EXE=$<TARGET_FILE:driftstrip>"
+    TIMEOUT 600)
+endif()

@@ -48,6 +48,8 @@ class SeakeepingResults {
   ConditionResult& at(std::size_t d, std::size_t s, std::size_t h, std::size_t w) { return data_[index(d, s, h, w)]; }
   /// Number of waves (the product of the dimensions).
   std::size_t size() const { return data_.size(); }
+  /// The waves in the order of `at` (drift slowest, omega fastest): for views without copies (Python).
+  const ConditionResult* data() const { return data_.data(); }
 
  private:
   std::size_t index(std::size_t d, std::size_t s, std::size_t h, std::size_t w) const {

@@ -1,0 +1,146 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""The Python module against the command line: the same SR108 example gives the CLI's CSV to the last digit
+written, input errors arrive as driftstrip.InputError with the CLI's message, and the NetCDF round-trips through
+xarray.open_dataset with the documented dimension names. Run by ctest (tests/CMakeLists.txt)."""
+import csv
+import math
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import driftstrip
+
+SOURCE = os.environ["DRIFTSTRIP_SOURCE_DIR"]
+EXE = os.environ["DRIFTSTRIP_EXE"]
+EXAMPLE = os.path.join(SOURCE, "examples", "sr108_drift.toml")
+MODES = ["sway", "heave", "roll", "pitch", "yaw"]
+
+
+def g10(v):
+    """The CSV's number format (%.10g)."""
+    return "%.10g" % v
+
+
+@pytest.fixture(scope="module")
+def example(tmp_path_factory):
+    out = tmp_path_factory.mktemp("cli") / "sr108"
+    subprocess.run([EXE, "solve", EXAMPLE, "-o", str(out), "--threads", "2"], check=True, capture_output=True)
+    case = driftstrip.Case.from_toml(EXAMPLE)
+    return out, case, driftstrip.solve(case, threads=2)
+
+
+def test_results_equal_the_cli_csv_to_the_last_digit(example):
+    out, case, r = example
+    index = {(g10(b), g10(h), g10(u), g10(w)): (d, s, k, i) for d, b in enumerate(r.drift_deg) for s, u in enumerate(r.speed_m_s)
+             for k, h in enumerate(r.heading_deg) for i, w in enumerate(r.omega)}
+    rows = 0
+    with open(out / "raos.csv", newline="") as f:
+        for row in csv.DictReader(f):
+            d, s, k, i = index[(row["drift_deg"], row["heading_deg"], row["speed_m_s"], row["omega_rad_s"])]
+            m = (r.motion_travel if row["frame"] == "travel" else r.motion_hull)[d, s, k, i, MODES.index(row["mode"])]
+            assert g10(abs(m)) == row["amplitude"]
+            assert g10(r.omega_e[d, s, k, i]) == row["omega_e_rad_s"]
+            rows += 1
+    assert rows == r.motion_travel.size * 2
+    with open(out / "coefficients.csv", newline="") as f:
+        row = next(csv.DictReader(f))
+    a = r.added_mass[0, 0, 0, 0, MODES.index(row["mode_i"]), MODES.index(row["mode_j"])]
+    assert g10(a) == row["added_mass"]
+
+
+def test_views_share_the_solvers_table(example):
+    _, _, r = example
+    a = r.motion_travel
+    assert a.base is not None and not a.flags.writeable  # a view of the C++ table, not a copy
+    assert a.dtype == np.complex128 and a.shape == (3, 2, 2, 48, 5)
+
+
+def test_bad_mesh_raises_the_typed_exception_with_the_cli_message(tmp_path):
+    bad = tmp_path / "words.stl"
+    bad.write_text("this is not a mesh\n")
+    with pytest.raises(driftstrip.InputError) as e:
+        driftstrip.load_mesh(str(bad))
+    cli = subprocess.run([EXE, "check", str(bad)], capture_output=True, text=True)
+    assert cli.returncode == 2
+    assert str(e.value) in cli.stderr
+    with pytest.raises(ValueError):  # InputError is a ValueError
+        driftstrip.load_mesh(str(tmp_path / "missing.stl"))
+
+
+def test_unusable_case_raises_the_subclass(tmp_path):
+    text = open(EXAMPLE).read().replace("kg_m = 9.55", "kg_m = 12.0").replace('"../meshes/sr108.stl"', '"%s"' % os.path.join(SOURCE, "meshes", "sr108.stl"))
+    p = tmp_path / "unstable.toml"
+    p.write_text(text)
+    with pytest.raises(driftstrip.UnusableInputError, match=r"unstable.toml:\d+: \[mass\] kg_m = 12"):
+        driftstrip.Case.from_toml(str(p))
+
+
+def test_mesh_hydrostatics_and_cut():
+    m = driftstrip.load_mesh(os.path.join(SOURCE, "meshes", "sr108.stl"), waterline_z=9.5)
+    h = driftstrip.hydrostatics(m, 9.5, lpp=175.0)
+    assert abs(h["volume_m3"] / 24009.0 - 1) < 0.005  # VERES data check (meshes/README.md)
+    assert m.vertices.shape[1] == 3 and m.faces.shape[1] == 3
+    t = driftstrip.cut(m, 9.5, 10.0, stations=12)
+    assert len(t) == 12 and t.drift_deg == 10.0
+    y, z = t.pieces(6)[0].T
+    assert z[0] == 0 and z[-1] == 0 and y[0] < y[-1]  # starboard waterline first
+
+
+def test_section_equals_the_cli_section_command(tmp_path):
+    # the same contour through `driftstrip section --contour` and through solve_section: the same a and b to the
+    # digits the CLI writes (the semicircle's values against Ursell 1949 are tests/solver/section/section_bem_test.cpp)
+    t = np.linspace(0, np.pi, 41)
+    contour = np.column_stack([-np.cos(t), -np.sin(t)])
+    f = tmp_path / "semicircle.csv"
+    f.write_text("y_m,z_m\n" + "".join("%.17g,%.17g\n" % (y, z) for y, z in contour))
+    omegas = [0.8, math.sqrt(9.81), 4.0]
+    cli = subprocess.run([EXE, "section", "--contour", str(f), "--omega", ",".join("%.17g" % w for w in omegas), "--rho", "1000",
+                          "--panels", "40"], capture_output=True, text=True, check=True)
+    r = driftstrip.solve_section(contour, omegas, rho=1000.0, panels=40)
+    assert r["dofs"] == ["Sway", "Heave", "Roll"]
+    names = ["sway", "heave", "roll"]
+    rows = list(csv.DictReader(cli.stdout.splitlines()))
+    assert len(rows) == 3 * 9
+    for row in rows:
+        k = [g10(w) for w in omegas].index(row["omega_rad_s"])
+        i, j = names.index(row["mode_i"]), names.index(row["mode_j"])
+        assert g10(r["added_mass"][k, i, j]) == row["added_mass"]
+        assert g10(r["radiation_damping"][k, i, j]) == row["damping"]
+
+
+def test_netcdf_round_trip(example, tmp_path):
+    import xarray as xr
+    _, case, r = example
+    ds = driftstrip.to_xarray(r, case)
+    path = tmp_path / "sr108.nc"
+    driftstrip.to_netcdf(ds, str(path))
+    back = xr.open_dataset(path)
+    for dim in ["omega", "wave_direction", "radiating_dof", "influenced_dof", "drift_angle", "forward_speed", "frame", "complex"]:
+        assert dim in back.dims
+    rao = back["RAO"].sel(complex="re") + 1j * back["RAO"].sel(complex="im")
+    np.testing.assert_array_equal(rao.values, ds["RAO"].values)
+    np.testing.assert_array_equal(back["added_mass"].values, ds["added_mass"].values)
+    assert back["added_mass"].sel(radiating_dof="Heave", influenced_dof="Heave").dims == ("drift_angle", "forward_speed", "wave_direction", "omega")
+
+
+def test_progress_and_a_changed_case():
+    case = driftstrip.Case.from_toml(EXAMPLE)
+    case.drift_deg = [0.0, -5.0]
+    case.heading_deg = [180.0]
+    case.omega = [0.5, 0.8]
+    calls = []
+    r = driftstrip.solve(case, threads=1, progress=lambda done, total: calls.append((done, total)))
+    assert calls[-1] == (2 * 2 * 1 * 2, 2 * 2 * 1 * 2)
+    assert r.motion_hull.shape == (2, 2, 1, 2, 5)
+    with pytest.raises(driftstrip.InputError):
+        case.drift_deg = [95.0]
+
+
+def test_tutorial_example_runs(tmp_path):
+    env = dict(os.environ, MPLBACKEND="Agg")
+    out = tmp_path / "drift_sweep.png"
+    subprocess.run([sys.executable, os.path.join(SOURCE, "examples", "drift_sweep.py"), str(out)], check=True, env=env, cwd=tmp_path)
+    assert out.stat().st_size > 10000
