@@ -15,6 +15,7 @@ add_library(driftstrip_app STATIC
   solve_report.cpp
   solve_outputs.cpp
   output_folder.cpp
+  netcdf_output.cpp
   pdstrip_input.cpp
   wamit_output.cpp
   solve_setup.cpp

@@ -10,6 +10,7 @@
 #include "apps/cli_common.h"
 #include "apps/commands.h"
 #include "apps/interrupt.h"
+#include "apps/netcdf_output.h"
 #include "apps/output_folder.h"
 #include "apps/progress.h"
 #include "apps/solve_outputs.h"
@@ -27,6 +28,7 @@ struct SolveArgs {
   std::string case_file;
   std::string output;
   int threads = 0;
+  std::string netcdf;  ///< also write the results as NetCDF (docs/python.md)
 };
 
 int run_solve(const SolveArgs& a) {
@@ -76,6 +78,7 @@ int run_solve(const SolveArgs& a) {
   if (c.plots) summary["plots"] = write_solve_report(report, tmp);
   write_file_atomic((tmp / "summary.json").string(), summary.dump(2) + "\n");
   write_file_atomic((tmp / "README.txt").string(), folder_readme(c, summary));
+  if (!a.netcdf.empty()) write_file_atomic(a.netcdf, results_netcdf(res, c.fluid, c.lpp_m));
   folder.commit();
 
   const NaturalPeriods& t = res.natural_periods;
@@ -98,6 +101,7 @@ void add_solve_command(CLI::App& app, int& exit_code) {
   s->add_option("--threads", sa->threads,
                 "worker threads for the section solves (0: one per core); results are identical for any number")
       ->capture_default_str();
+  s->add_option("--netcdf", sa->netcdf, "also write the results to this NetCDF file (the Dataset of driftstrip.to_xarray, docs/python.md)");
   s->callback([sa, &exit_code] { exit_code = run_solve(*sa); });
 }
 

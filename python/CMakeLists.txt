@@ -2,7 +2,7 @@
 # (driftstrip/__init__.py: to_xarray, to_netcdf), assembled in ${CMAKE_BINARY_DIR}/python so that
 # PYTHONPATH=build/python (or the .pth file scripts/setup.sh installs) makes `import driftstrip` work.
 find_package(pybind11 CONFIG REQUIRED)
-pybind11_add_module(_driftstrip driftstrip_module.cpp)
+pybind11_add_module(_driftstrip NO_EXTRAS driftstrip_module.cpp)  # NO_EXTRAS: no LTO (its serial-link notes)
 target_include_directories(_driftstrip PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(_driftstrip PRIVATE driftstrip_app seakeeping_pipeline)
 set(DRIFTSTRIP_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/driftstrip)

@@ -126,6 +126,21 @@ def test_netcdf_round_trip(example, tmp_path):
     assert back["added_mass"].sel(radiating_dof="Heave", influenced_dof="Heave").dims == ("drift_angle", "forward_speed", "wave_direction", "omega")
 
 
+def test_cli_netcdf_is_the_python_dataset(example, tmp_path):
+    # `driftstrip solve --netcdf` writes the same Dataset as to_xarray + to_netcdf (its own classic-format writer)
+    import xarray as xr
+    _, case, r = example
+    nc = tmp_path / "cli.nc"
+    subprocess.run([EXE, "solve", EXAMPLE, "-o", str(tmp_path / "out"), "--netcdf", str(nc)], check=True, capture_output=True)
+    cli = xr.open_dataset(nc)
+    ours = driftstrip.labelled.separate_complex_values(driftstrip.to_xarray(r, case))
+    assert set(cli.data_vars) == set(ours.data_vars)
+    for name in ours.data_vars:
+        assert cli[name].dims == ours[name].dims, name
+        np.testing.assert_array_equal(cli[name].values.astype(float), ours[name].values.astype(float), err_msg=name)
+    assert list(cli.radiating_dof.values) == driftstrip.DOFS
+
+
 def test_progress_and_a_changed_case():
     case = driftstrip.Case.from_toml(EXAMPLE)
     case.drift_deg = [0.0, -5.0]
