@@ -154,6 +154,30 @@ def test_progress_and_a_changed_case():
         case.drift_deg = [95.0]
 
 
+def test_ctrl_c_stops_a_long_solve():
+    # SIGINT during solve: KeyboardInterrupt within a second or two, not at the end of the solve
+    import signal
+    import time
+    code = ("import driftstrip, sys\n"
+            "c = driftstrip.Case.from_toml(%r)\n"
+            "c.drift_deg = [0.0, 2.0, 4.0, 6.0, 8.0, 10.0]\n"
+            "print('ready', flush=True)\n"
+            "try:\n"
+            "    driftstrip.solve(c, threads=1)\n"
+            "except KeyboardInterrupt:\n"
+            "    print('interrupted', flush=True)\n"
+            "    sys.exit(3)\n" % EXAMPLE)
+    p = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, text=True, env=dict(os.environ))
+    assert p.stdout.readline().strip() == "ready"
+    time.sleep(0.5)
+    t = time.time()
+    p.send_signal(signal.SIGINT)
+    out, _ = p.communicate(timeout=60)
+    assert p.returncode == 3, out
+    assert "interrupted" in out
+    assert time.time() - t < 5
+
+
 def test_tutorial_example_runs(tmp_path):
     env = dict(os.environ, MPLBACKEND="Agg")
     out = tmp_path / "drift_sweep.png"
