@@ -17,6 +17,7 @@ add_library(solver STATIC
   motions/motions.cpp
   motions/frames.cpp
   motions/roll_damping.cpp
+  waves/spectrum.cpp
   seakeeping/seakeeping.cpp
 )
 target_include_directories(solver PUBLIC ${PROJECT_SOURCE_DIR})
