@@ -18,6 +18,7 @@ add_library(solver STATIC
   motions/frames.cpp
   motions/roll_damping.cpp
   waves/spectrum.cpp
+  waves/response_statistics.cpp
   seakeeping/seakeeping.cpp
 )
 target_include_directories(solver PUBLIC ${PROJECT_SOURCE_DIR})

@@ -39,7 +39,8 @@ driftstrip_test(solver_tests
   solver/strip/strip_test.cpp
   solver/motions/motions_test.cpp
   solver/seakeeping/seakeeping_test.cpp
-  solver/waves/spectrum_test.cpp)
+  solver/waves/spectrum_test.cpp
+  solver/waves/response_statistics_test.cpp)
 target_link_libraries(solver_tests PRIVATE solver geometry_io geometry_cgal)
 
 driftstrip_test(pipeline_tests solver/pipeline/seakeeping_case_test.cpp solver/pipeline/wigley_validation_test.cpp)

@@ -1,0 +1,69 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Response statistics from transfer functions: the exact limits a correct integration over omega must meet.
+#include "solver/waves/response_statistics.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace driftstrip {
+namespace {
+
+std::vector<double> grid(double lo, double hi, int n) {
+  std::vector<double> w;
+  for (int i = 0; i < n; ++i) w.push_back(lo + (hi - lo) * i / (n - 1));
+  return w;
+}
+
+TEST(ResponseStatistics, UnitTransferGivesTheSeaState) {
+  // H = 1 (the wave elevation itself) at zero speed: the significant amplitude 2 sqrt(m0) = Hs / 2, and Tz of the
+  // response = Tz of the sea (Pierson-Moskowitz closed form 0.71036 Tp). The range reaches 60 rad/s: the omega^-3
+  // tail of m2 beyond 6 rad/s would lengthen Tz by 0.7 % (what a range check must warn about).
+  const std::vector<double> w = grid(0.1, 60.0, 120000);
+  const std::vector<std::complex<double>> h(w.size(), 1.0);
+  const PiersonMoskowitz pm(4.0, 10.0);
+  const ResponseStatistics r = long_crested_statistics(w, h, 0.0, M_PI, pm, Fluid{});
+  EXPECT_NEAR(r.significant(), 4.0 / 2, 2e-3);
+  EXPECT_NEAR(r.zero_crossing_period_s(), 10.0 * std::pow(0.8, 0.25) / std::pow(M_PI, 0.25), 2e-3);
+  // Rayleigh: P(a > 2 sqrt(m0)) = e^-2; the most probable maximum in 3 h grows like sqrt(2 ln N)
+  EXPECT_NEAR(r.exceedance_probability(r.significant()), std::exp(-2.0), 1e-12);
+  EXPECT_NEAR(r.most_probable_maximum(10800) / r.rms(), std::sqrt(2 * std::log(10800 / r.zero_crossing_period_s())), 1e-12);
+}
+
+TEST(ResponseStatistics, NarrowBandedSpectrumGivesRaoTimesHsOverTwo) {
+  // A narrow JONSWAP (gamma 20) on a smooth transfer function: 2 sqrt(m0) -> |H(omega_p)| Hs / 2
+  const std::vector<double> w = grid(0.2, 3.0, 8000);
+  std::vector<std::complex<double>> h;
+  for (double x : w) h.emplace_back(1.0 / (1.0 + (x - 0.8) * (x - 0.8)), 0.3 * x);
+  const double tp = 2 * M_PI / 0.8;
+  const Jonswap j(3.0, tp, 20.0, Jonswap::Normalisation::Exact);
+  const ResponseStatistics r = long_crested_statistics(w, h, 0.0, M_PI, j, Fluid{});
+  const double h_peak = std::abs(std::complex<double>(1.0, 0.3 * 0.8));
+  EXPECT_NEAR(r.significant() / (h_peak * 3.0 / 2), 1.0, 0.02);  // the spectrum's own width (sigma 0.07 of omega_p)
+}
+
+TEST(ResponseStatistics, HeadSeasOverOmegaEqualOverTheEncounterFrequency) {
+  // In head seas omega -> omega_e is monotone: Int |H|^2 S(omega) d omega = Int |H|^2 S(omega) / (d omega_e / d omega)
+  // d omega_e, with the Jacobian of waves.h; the moment m2 about omega_e both ways
+  const Fluid f;
+  const double U = 8.0, chi = M_PI;
+  const std::vector<double> w = grid(0.2, 2.5, 20001);
+  std::vector<std::complex<double>> h;
+  for (double x : w) h.emplace_back(std::exp(-x), 0.0);
+  const PiersonMoskowitz pm(3.0, 9.0);
+  const ResponseStatistics r = long_crested_statistics(w, h, U, chi, pm, f);
+  double m0e = 0, m2e = 0;
+  for (std::size_t i = 0; i + 1 < w.size(); ++i) {
+    const double we0 = encounter_frequency(w[i], U, chi, f), we1 = encounter_frequency(w[i + 1], U, chi, f);
+    const double g0 = std::norm(h[i]) * pm.density(w[i]) / encounter_frequency_derivative(w[i], U, chi, f);
+    const double g1 = std::norm(h[i + 1]) * pm.density(w[i + 1]) / encounter_frequency_derivative(w[i + 1], U, chi, f);
+    m0e += 0.5 * (we1 - we0) * (g0 + g1);
+    m2e += 0.5 * (we1 - we0) * (we0 * we0 * g0 + we1 * we1 * g1);
+  }
+  EXPECT_NEAR(m0e / r.m0, 1.0, 1e-6);
+  EXPECT_NEAR(m2e / r.m2, 1.0, 1e-6);
+  EXPECT_GT(r.m2 / r.m0, 0.0);
+}
+
+}  // namespace
+}  // namespace driftstrip
