@@ -202,7 +202,10 @@ PYBIND11_MODULE(_driftstrip, m) {
         std::vector<py::array_t<double>> out;
         for (const auto& p : t.stations[station].pieces) {
           py::array_t<double> a({static_cast<py::ssize_t>(p.points.size()), py::ssize_t(2)});
-          for (std::size_t i = 0; i < p.points.size(); ++i) a.mutable_at(i, 0) = p.points[i].x(), a.mutable_at(i, 1) = p.points[i].y();
+          for (std::size_t i = 0; i < p.points.size(); ++i) {
+            a.mutable_at(i, 0) = p.points[i].x();
+            a.mutable_at(i, 1) = p.points[i].y();
+          }
           out.push_back(a);
         }
         return out;
@@ -246,7 +249,10 @@ PYBIND11_MODULE(_driftstrip, m) {
           for (py::ssize_t k = 0; k < n; ++k) {
             const RadiationSolution r = solver.radiation(omega[k]);
             for (int i = 0; i < 3; ++i)
-              for (int j = 0; j < 3; ++j) a.mutable_at(k, i, j) = r.added_mass(i, j), b.mutable_at(k, i, j) = r.damping(i, j);
+              for (int j = 0; j < 3; ++j) {
+                a.mutable_at(k, i, j) = r.added_mass(i, j);
+                b.mutable_at(k, i, j) = r.damping(i, j);
+              }
           }
         }
         py::dict d;
@@ -313,6 +319,7 @@ PYBIND11_MODULE(_driftstrip, m) {
                              [](const Results& s) { return scalars<double>(s.r, [](const ConditionResult& c) { return c.wavelength_over_lpp; }); })
 #define DRIFTSTRIP_VECTOR_VIEW(name, member)                                                                                        \
   .def_property_readonly(name, [](const std::shared_ptr<Results>& s) {                                                             \
+    if (s->r.size() == 0) throw InputError("the results hold no wave: nothing to view");                                      \
     return view<std::complex<double>>(s, s->r.data()[0].member.data(), {5}, {static_cast<py::ssize_t>(sizeof(std::complex<double>))}); \
   })
       DRIFTSTRIP_VECTOR_VIEW("motion_travel", motion_travel) DRIFTSTRIP_VECTOR_VIEW("motion_hull", motion_hull)
@@ -321,6 +328,7 @@ PYBIND11_MODULE(_driftstrip, m) {
 #define DRIFTSTRIP_MATRIX_VIEW(name, member)                                                                         \
   .def_property_readonly(name, [](const std::shared_ptr<Results>& s) {                                              \
     /* Eigen's fixed 5 x 5 is column-major: element (i, j) at (i + 5 j) doubles */                                     \
+    if (s->r.size() == 0) throw InputError("the results hold no wave: nothing to view");                          \
     return view<double>(s, s->r.data()[0].member.data(), {5, 5}, {py::ssize_t(sizeof(double)), py::ssize_t(5 * sizeof(double))}); \
   })
               DRIFTSTRIP_MATRIX_VIEW("added_mass", added_mass) DRIFTSTRIP_MATRIX_VIEW("damping", damping)
