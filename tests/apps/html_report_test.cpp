@@ -104,10 +104,16 @@ TEST(HtmlReport, IndexShowsThePlotsInABrowser) {
   ASSERT_TRUE(fs::exists(dir + "/index.html"));
   const std::string png = ::testing::TempDir() + "/driftstrip_index.png";
   fs::remove(png);
-  const std::string cmd = "timeout 180 " + browser +
-                          " --headless --no-sandbox --disable-gpu --hide-scrollbars --window-size=1200,1600 --screenshot=" + png +
-                          " file://" + dir + "/index.html > /dev/null 2>&1";
-  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  // A profile of its own, no shared memory, a virtual-time budget that ends the page load: headless Chromium then
+  // neither waits for a desktop session nor for another instance. A browser that still hangs under a loaded
+  // machine is killed after 60 s and started once more (the page is checked the same either way).
+  const std::string profile = ::testing::TempDir() + "/driftstrip_chromium_profile";
+  const std::string cmd = "timeout -k 5 60 " + browser + " --headless --no-sandbox --disable-gpu --disable-dev-shm-usage --no-first-run " +
+                          "--user-data-dir=" + profile + " --virtual-time-budget=5000 --hide-scrollbars --window-size=1200,1600 " +
+                          "--screenshot=" + png + " file://" + dir + "/index.html > /dev/null 2>&1";
+  int rc = std::system(cmd.c_str());
+  if (rc != 0) rc = std::system(cmd.c_str());
+  ASSERT_EQ(rc, 0) << cmd;
   const Image img = decode_png(png);
   ASSERT_EQ(img.width, 1200);
   ASSERT_EQ(img.height, 1600);
