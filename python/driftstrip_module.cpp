@@ -273,6 +273,63 @@ PYBIND11_MODULE(_driftstrip, m) {
             return std::make_shared<app::PreparedCase>(app::prepare_case(c, 1));
           },
           py::arg("path"), "read and check a TOML case file (docs/formats.md#case-file)")
+      .def_static(
+          "build",
+          [](const std::string& mesh, double draft_m, double lpp_m, double kg_m, std::array<double, 3> radius_of_gyration_m,
+             std::vector<double> froude, std::vector<double> drift_deg, std::vector<double> heading_deg, std::vector<double> omega,
+             std::optional<double> mass_kg, std::optional<double> lcg_m, double rho_kg_m3, double g_m_s2, int stations, int panels,
+             double roll_critical_fraction, std::string units, std::string up, std::array<double, 3> translate_m,
+             std::vector<std::string> accept_defects) {
+            // the same fields and checks as a case file (docs/formats.md#case-file), given in code
+            app::SolveCase c;
+            c.case_path = "<Case.build>";
+            c.mesh_path = mesh;
+            c.draft_m = draft_m;
+            c.lpp_m = lpp_m;
+            c.kg_m = kg_m;
+            c.radius_of_gyration_m = Eigen::Vector3d(radius_of_gyration_m[0], radius_of_gyration_m[1], radius_of_gyration_m[2]);
+            c.mass_kg = mass_kg;
+            c.lcg_m = lcg_m;
+            c.fluid = Fluid{rho_kg_m3, g_m_s2};
+            c.stations = stations;
+            c.panels = panels;
+            c.roll_critical_fraction = roll_critical_fraction;
+            c.units = units;
+            c.up = up;
+            c.translate_m = Eigen::Vector3d(translate_m[0], translate_m[1], translate_m[2]);
+            c.accept_defects = std::move(accept_defects);
+            c.froude = std::move(froude);
+            c.drift_deg = std::move(drift_deg);
+            c.heading_deg = std::move(heading_deg);
+            c.omega_rad_s = std::move(omega);
+            auto positive = [](double v, const char* what) {
+              if (!(v > 0) || !std::isfinite(v)) throw InputError(std::string(what) + " must be positive");
+            };
+            positive(draft_m, "draft_m");
+            positive(lpp_m, "lpp_m");
+            positive(kg_m, "kg_m");
+            for (double k : radius_of_gyration_m) positive(k, "radius_of_gyration_m");
+            positive(rho_kg_m3, "rho_kg_m3");
+            positive(g_m_s2, "g_m_s2");
+            if (c.froude.empty() || c.heading_deg.empty() || c.omega_rad_s.empty() || c.drift_deg.empty())
+              throw InputError("froude, drift_deg, heading_deg and omega need at least one value each");
+            for (double f : c.froude)
+              if (!(f >= 0 && f <= 1)) throw InputError("froude: Froude numbers must lie from 0 to 1");
+            for (double b : c.drift_deg)
+              if (!(std::abs(b) < 90)) throw InputError("drift_deg: drift angles must lie strictly between -90 and 90 degrees");
+            for (double w : c.omega_rad_s)
+              if (!(w > 0)) throw InputError("omega: wave frequencies must be positive");
+            if (stations < 4 || stations > 400) throw InputError("stations must be from 4 to 400");
+            if (panels < 8 || panels > 400) throw InputError("panels must be from 8 to 400");
+            if (!(roll_critical_fraction >= 0 && roll_critical_fraction < 1)) throw InputError("roll_critical_fraction must be from 0 to 1");
+            return std::make_shared<app::PreparedCase>(app::prepare_case(c, 1));
+          },
+          py::arg("mesh"), py::arg("draft_m"), py::arg("lpp_m"), py::arg("kg_m"), py::arg("radius_of_gyration_m"), py::arg("froude"),
+          py::arg("drift_deg") = std::vector<double>{0.0}, py::arg("heading_deg") = std::vector<double>{180.0}, py::arg("omega"),
+          py::arg("mass_kg") = py::none(), py::arg("lcg_m") = py::none(), py::arg("rho_kg_m3") = 1025.0, py::arg("g_m_s2") = 9.81,
+          py::arg("stations") = 24, py::arg("panels") = 60, py::arg("roll_critical_fraction") = 0.05, py::arg("units") = "m",
+          py::arg("up") = "z", py::arg("translate_m") = std::array<double, 3>{0, 0, 0}, py::arg("accept_defects") = std::vector<std::string>{},
+          "a case given in code: the fields of a case file's [hull], [mass], [environment], [sections], [damping], [conditions]")
       .def_property(
           "drift_deg", [](const app::PreparedCase& c) { return c.sc.drift_deg; },
           [](app::PreparedCase& c, std::vector<double> v) {

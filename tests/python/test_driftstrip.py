@@ -141,6 +141,21 @@ def test_cli_netcdf_is_the_python_dataset(example, tmp_path):
     assert list(cli.radiating_dof.values) == driftstrip.DOFS
 
 
+def test_a_case_built_in_code_equals_the_case_file():
+    # Case.build with the fields of examples/sr108_drift.toml gives the same results as Case.from_toml
+    toml = driftstrip.Case.from_toml(EXAMPLE)
+    toml.omega = [0.5, 0.7]
+    toml.drift_deg = [5.0]
+    code = driftstrip.Case.build(os.path.join(SOURCE, "meshes", "sr108.stl"), draft_m=9.5, lpp_m=175.0, kg_m=9.55,
+                                 radius_of_gyration_m=(8.331, 42.0, 42.0), froude=[0.15, 0.275], drift_deg=[5.0],
+                                 heading_deg=[180.0, 90.0], omega=[0.5, 0.7], stations=24, panels=60)
+    a, b = driftstrip.solve(toml, threads=1), driftstrip.solve(code, threads=1)
+    np.testing.assert_array_equal(a.motion_hull, b.motion_hull)
+    with pytest.raises(driftstrip.UnusableInputError, match="unstable"):
+        driftstrip.Case.build(os.path.join(SOURCE, "meshes", "sr108.stl"), draft_m=9.5, lpp_m=175.0, kg_m=12.0,
+                              radius_of_gyration_m=(8.331, 42.0, 42.0), froude=[0.1], omega=[0.5])
+
+
 def test_progress_and_a_changed_case():
     case = driftstrip.Case.from_toml(EXAMPLE)
     case.drift_deg = [0.0, -5.0]
