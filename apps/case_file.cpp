@@ -206,11 +206,11 @@ SolveCase parse_case(const std::string& text, const std::string& path, bool chec
   const fs::path dir = fs::absolute(path).parent_path();
   auto resolve = [&](const std::string& p) { return fs::path(p).is_absolute() ? p : (dir / p).lexically_normal().string(); };
 
-  const std::set<std::string> known_tables{"hull", "mass", "environment", "sections", "damping", "conditions", "output"};
+  const std::set<std::string> known_tables{"hull", "mass", "environment", "sections", "damping", "conditions", "output", "seaway"};
   for (const auto& [k, v] : root)
     if (!known_tables.count(std::string(k.str())))
       throw InputError(path + ":" + std::to_string(v.source().begin.line) + ": unknown table or key '" + std::string(k.str()) +
-                       "' (known: [hull], [mass], [environment], [sections], [damping], [conditions], [output])");
+                       "' (known: [hull], [mass], [environment], [sections], [damping], [conditions], [output], [[seaway]])");
   auto table_of = [&](const char* name) -> const toml::table* {
     const toml::node* n = root.get(name);
     if (!n) return nullptr;
@@ -367,6 +367,47 @@ SolveCase parse_case(const std::string& text, const std::string& path, bool chec
     if (auto v = s.boolean("offsets")) c.offsets = *v;
     if (auto v = s.boolean("wamit")) c.wamit = *v;
     s.no_unknown_keys();
+  }
+  if (const toml::node* n = root.get("seaway")) {
+    const toml::array* list = n->as_array();
+    if (!list || !list->is_array_of_tables())
+      throw InputError(path + ":" + std::to_string(n->source().begin.line) + ": 'seaway' must be a list of tables [[seaway]]");
+    for (std::size_t i = 0; i < list->size(); ++i) {
+      Section s((*list)[i].as_table(), "seaway", path);
+      s.set_hint("name, spectrum, hs_m, tp_s, tz_s, t1_s, gamma, main_heading_deg, spreading, s, n");
+      SeawaySpec w;
+      w.name = s.string("name").value_or("seaway " + std::to_string(i + 1));
+      if (auto v = s.string("spectrum")) w.spectrum = *v;
+      if (w.spectrum != "jonswap" && w.spectrum != "pierson-moskowitz" && w.spectrum != "ittc")
+        s.fail("spectrum", "must be \"jonswap\", \"pierson-moskowitz\" or \"ittc\"");
+      w.hs_m = s.positive("hs_m", "the significant wave height (m)");
+      w.tp_s = s.number("tp_s");
+      w.tz_s = s.number("tz_s");
+      w.t1_s = s.number("t1_s");
+      for (const auto& [key, v] : {std::pair<const char*, std::optional<double>>{"tp_s", w.tp_s}, {"tz_s", w.tz_s}, {"t1_s", w.t1_s}})
+        if (v && !(*v > 0)) s.fail(key, "periods must be positive");
+      if (w.spectrum == "ittc") {
+        if (w.tz_s.has_value() == w.t1_s.has_value()) s.fail("tz_s", "the ITTC spectrum takes exactly one of tz_s and t1_s");
+      } else if (!w.tp_s) {
+        s.fail("tp_s", "missing: the peak period (s) of the " + w.spectrum + " spectrum");
+      }
+      w.gamma = s.number("gamma");
+      if (w.gamma && !(*w.gamma >= 1 && *w.gamma <= 20)) s.fail("gamma", "must be from 1 to 20");
+      if (auto v = s.number("main_heading_deg")) w.main_heading_deg = *v;
+      if (auto v = s.string("spreading")) w.spreading = *v;
+      if (w.spreading == "cos-2s") {
+        w.spreading_exponent = s.positive("s", "the exponent s of cos-2s spreading");
+      } else if (w.spreading == "cos-n") {
+        w.spreading_exponent = s.positive("n", "the exponent n of cos^n spreading");
+      } else if (w.spreading != "long-crested") {
+        s.fail("spreading", "must be \"long-crested\", \"cos-2s\" (with s) or \"cos-n\" (with n)");
+      } else if (std::none_of(c.heading_deg.begin(), c.heading_deg.end(),
+                              [&](double h) { return std::abs(std::remainder(h - w.main_heading_deg, 360.0)) < 1e-9; })) {
+        s.fail("main_heading_deg", "a long-crested sea travels at one of [conditions] heading_deg; add it there");
+      }
+      s.no_unknown_keys();
+      c.seaways.push_back(w);
+    }
   }
   return c;
 }

@@ -13,6 +13,17 @@
 
 namespace driftstrip::app {
 
+/// A sea state of the case file's [[seaway]] list (docs/formats.md#case-file).
+struct SeawaySpec {
+  std::string name;
+  std::string spectrum = "jonswap";  ///< jonswap, pierson-moskowitz, ittc
+  double hs_m = 0;
+  std::optional<double> tp_s, tz_s, t1_s, gamma;
+  double main_heading_deg = 180;
+  std::string spreading = "long-crested";  ///< long-crested, cos-2s, cos-n
+  double spreading_exponent = 0;           ///< s of cos-2s, n of cos-n
+};
+
 /// A validated case. Paths are absolute (resolved against the case file's folder).
 struct SolveCase {
   std::string case_path;
@@ -50,6 +61,8 @@ struct SolveCase {
   bool plots = true;
   bool offsets = true;  ///< write the offset table and body plan per drift angle
   bool wamit = false;   ///< write WAMIT-format files per drift angle and speed (docs/formats.md#wamit-files)
+  // [[seaway]]
+  std::vector<SeawaySpec> seaways;  ///< sea states for statistics.csv
   /// Line of each key given, as "table.key" (e.g. "hull.draft_m"), for messages about values that are
   /// read correctly but turn out unusable later (an unstable KG, a draft above the deck).
   std::map<std::string, int> key_lines;

@@ -73,6 +73,7 @@ int run_solve(const SolveArgs& a) {
   report.body_plan = c.offsets && !tables.empty();
   write_tables(res, report, tmp);
   if (c.wamit) write_wamit_sets(res, pc.sc, tmp);
+  if (!c.seaways.empty()) write_statistics(res, c, tmp);
   if (report.body_plan) write_file_atomic((tmp / "offsets/body_plan.svg").string(), offsets_svg(tables, table_labels));
   nlohmann::json summary = summary_json(c, pc, res);
   if (c.plots) summary["plots"] = write_solve_report(report, tmp);

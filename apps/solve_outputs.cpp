@@ -81,6 +81,29 @@ void write_tables(const SeakeepingResults& res, const SolveReport& scales, const
   write_file_atomic((dir / "coefficients.csv").string(), coef.str());
 }
 
+void write_statistics(const SeakeepingResults& res, const SolveCase& c, const std::filesystem::path& dir) {
+  const std::vector<Seaway> seaways = case_seaways(c);
+  std::vector<std::string> warnings;
+  std::vector<SeawayResponse> stats;
+  try {
+    stats = seaway_statistics(res, seaways, c.fluid, &warnings);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(c.case_path + ": [[seaway]]: " + e.what());
+  }
+  for (const auto& w : warnings) fmt::print(stderr, "warning: {}\n", w);
+  std::ostringstream o;
+  o << "seaway,spectrum,hs_m,main_heading_deg,drift_deg,froude,speed_m_s,frame,mode,unit,rms,significant,tz_s,mpm_3h\n";
+  for (const SeawayResponse& s : stats) {
+    const SeawaySpec& w = c.seaways[s.seaway];
+    const double fr = res.speed_m_s[s.speed] / std::sqrt(c.fluid.g_m_s2 * c.lpp_m);
+    o << w.name << "," << w.spectrum << "," << num10(w.hs_m) << "," << num10(w.main_heading_deg) << "," << num10(res.drift_deg[s.drift])
+      << "," << num10(fr) << "," << num10(res.speed_m_s[s.speed]) << "," << (s.hull_frame ? "hull" : "travel") << "," << kModes[s.mode]
+      << "," << (s.mode < 2 ? "m" : "rad") << "," << num10(s.stats.rms()) << "," << num10(s.stats.significant()) << ","
+      << num10(s.stats.zero_crossing_period_s()) << "," << num10(s.stats.most_probable_maximum(3 * 3600.0)) << "\n";
+  }
+  write_file_atomic((dir / "statistics.csv").string(), o.str());
+}
+
 void write_wamit_sets(const SeakeepingResults& res, const SeakeepingCase& sc, const std::filesystem::path& dir) {
   // one file set per drift angle and speed (the format has no speed: docs/formats.md#wamit-files)
   std::filesystem::create_directories(dir / "wamit");

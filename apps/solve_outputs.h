@@ -14,6 +14,10 @@ namespace driftstrip::app {
 /// raos.csv, excitation.csv and coefficients.csv into `dir`; a note on standard error for each skipped wave.
 void write_tables(const SeakeepingResults& res, const SolveReport& scales, const std::filesystem::path& dir);
 
+/// statistics.csv: the statistics of every motion in every sea state of the case (seaway_statistics), warnings on
+/// standard error.
+void write_statistics(const SeakeepingResults& res, const SolveCase& c, const std::filesystem::path& dir);
+
 /// WAMIT files wamit/betaB_fnFN.* for every drift angle and speed into `dir`.
 void write_wamit_sets(const SeakeepingResults& res, const SeakeepingCase& sc, const std::filesystem::path& dir);
 

@@ -28,6 +28,30 @@ std::vector<double> case_frequencies(const SolveCase& c) {
   return omegas;
 }
 
+std::vector<Seaway> case_seaways(const SolveCase& c) {
+  std::vector<Seaway> out;
+  for (const SeawaySpec& w : c.seaways) {
+    Seaway s;
+    s.name = w.name;
+    s.main_heading_deg = w.main_heading_deg;
+    if (w.spectrum == "jonswap")
+      s.spectrum = std::make_shared<Jonswap>(w.hs_m, *w.tp_s, w.gamma.value_or(Jonswap::default_gamma(w.hs_m, *w.tp_s)));
+    else if (w.spectrum == "pierson-moskowitz")
+      s.spectrum = std::make_shared<PiersonMoskowitz>(w.hs_m, *w.tp_s);
+    else
+      s.spectrum = std::make_shared<IttcTwoParameter>(w.t1_s ? IttcTwoParameter::from_t1(w.hs_m, *w.t1_s)
+                                                            : IttcTwoParameter::from_tz(w.hs_m, *w.tz_s));
+    try {
+      if (w.spreading == "cos-2s") s.spreading = std::make_shared<Cos2sSpreading>(w.spreading_exponent);
+      if (w.spreading == "cos-n") s.spreading = std::make_shared<CosNSpreading>(w.spreading_exponent);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(c.case_path + ": [[seaway]] " + w.name + ": " + e.what());
+    }
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
 PreparedCase prepare_case(const SolveCase& c, int threads) {
   PreparedCase pc;
   SeakeepingCase& sc = pc.sc;

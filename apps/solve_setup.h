@@ -8,6 +8,7 @@
 #include "apps/case_file.h"
 #include "geometry/hydrostatics.h"
 #include "solver/pipeline/seakeeping_case.h"
+#include "solver/pipeline/seaway_statistics.h"
 
 namespace driftstrip::app {
 
@@ -28,6 +29,9 @@ MassProperties case_mass_properties(const SolveCase& c, double volume_m3, const 
 std::vector<double> case_speeds(const SolveCase& c);
 /// Wave frequencies (rad/s) of a case's [conditions], from lambda / Lpp or given.
 std::vector<double> case_frequencies(const SolveCase& c);
+
+/// The library's sea states of a case's [[seaway]] list (spectrum and spreading objects).
+std::vector<Seaway> case_seaways(const SolveCase& c);
 
 /// Load and check the hull, compute its hydrostatics and the mass, check the stability, and fill the
 /// SeakeepingCase (the warnings go to standard error).

@@ -114,16 +114,17 @@ double spectral_moment(const WaveSpectrum& s, int n, double lo, double hi, int i
   return sum * h / 3.0;
 }
 
-CosNSpreading::CosNSpreading(double n) : n_(n), c_(std::tgamma(1 + n / 2) / (std::sqrt(M_PI) * std::tgamma(0.5 + n / 2))) {
-  require(n > 0 && n <= 200, "cos-n spreading: n from 0 to 200");
+// The normalising constants through lgamma: Gamma itself overflows beyond 171.
+CosNSpreading::CosNSpreading(double n) : n_(n), c_(std::exp(std::lgamma(1 + n / 2) - std::lgamma(0.5 + n / 2)) / std::sqrt(M_PI)) {
+  require(n > 0 && n <= 2000, "cos-n spreading: n from 0 to 2000");
 }
 double CosNSpreading::density(double theta) const {
   const double t = std::remainder(theta, 2 * M_PI);
   return std::abs(t) < M_PI / 2 ? c_ * std::pow(std::cos(t), n_) : 0.0;
 }
 
-Cos2sSpreading::Cos2sSpreading(double s) : s_(s), c_(std::tgamma(s + 1) / (2 * std::sqrt(M_PI) * std::tgamma(s + 0.5))) {
-  require(s > 0 && s <= 150, "cos-2s spreading: s from 0 to 150");
+Cos2sSpreading::Cos2sSpreading(double s) : s_(s), c_(std::exp(std::lgamma(s + 1) - std::lgamma(s + 0.5)) / (2 * std::sqrt(M_PI))) {
+  require(s > 0 && s <= 1000, "cos-2s spreading: s from 0 to 1000");
 }
 double Cos2sSpreading::density(double theta) const {
   const double t = std::remainder(theta, 2 * M_PI);

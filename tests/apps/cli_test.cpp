@@ -445,6 +445,32 @@ TEST(Cli, WamitFilesReadBackByTheFormatsDefinition) {
   EXPECT_TRUE(std::filesystem::exists(root + ".frc"));
 }
 
+TEST(Cli, SeawayStatistics) {
+  // [[seaway]]: statistics.csv with every motion of every drift angle and speed per sea state; a long-crested sea at a
+  // heading the case does not solve is refused with its line; energy outside the computed frequencies is warned.
+  const std::string out = ::testing::TempDir() + "/driftstrip_seaways";
+  std::filesystem::remove_all(out);
+  const std::string c = write_case("seaways.toml", "", "");
+  edit_file(c, "[sections]", "[[seaway]]\nname = \"head\"\nhs_m = 0.05\ntp_s = 1.6\nmain_heading_deg = 180\n"
+                             "[[seaway]]\nname = \"spread\"\nspectrum = \"ittc\"\nhs_m = 0.05\ntz_s = 1.2\nmain_heading_deg = 160\n"
+                             "spreading = \"cos-2s\"\ns = 10\n[sections]");
+  const RunResult r = run("solve " + c + " -o " + out);
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("lies outside the computed frequencies"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("the solved headings carry"), std::string::npos) << r.out;  // two headings cannot hold cos-2s
+  const std::string csv = slurp(out + "/statistics.csv");
+  EXPECT_EQ(csv.rfind("seaway,spectrum,hs_m,main_heading_deg,drift_deg,froude,speed_m_s,frame,mode,unit,rms,significant,", 0), 0u);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 2 * 1 * 1 * 2 * 5);
+  EXPECT_EQ(csv.find("nan"), std::string::npos);
+  EXPECT_NE(csv.find("head,jonswap,0.05,180,0,0.2,"), std::string::npos) << csv.substr(0, 400);
+  const std::string bad = write_case("seaways_bad.toml", "", "");
+  edit_file(bad, "[sections]", "[[seaway]]\nhs_m = 1\ntp_s = 8\nmain_heading_deg = 90\n[sections]");
+  const RunResult b = run("solve " + bad + " -o " + out + "_bad");
+  EXPECT_EQ(b.status, 2) << b.out;
+  EXPECT_NE(b.out.find("[seaway] main_heading_deg: a long-crested sea travels at one of [conditions] heading_deg"), std::string::npos)
+      << b.out;
+}
+
 TEST(Cli, BadCaseFilesNameTheKeyAndLeaveNoOutput) {
   struct Bad {
     std::string from, to, expect;

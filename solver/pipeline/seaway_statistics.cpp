@@ -1,0 +1,101 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "solver/pipeline/seaway_statistics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numeric>
+#include <stdexcept>
+
+namespace driftstrip {
+namespace {
+
+/// Trapezoid weights of the headings on the circle: half the angular gap to each neighbour (rad).
+std::vector<double> heading_widths(const std::vector<double>& heading_deg) {
+  const std::size_t n = heading_deg.size();
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return heading_deg[a] < heading_deg[b]; });
+  std::vector<double> w(n, 0.0);
+  if (n == 1) return w;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double prev = heading_deg[order[(k + n - 1) % n]] - (k == 0 ? 360.0 : 0.0);
+    const double next = heading_deg[order[(k + 1) % n]] + (k + 1 == n ? 360.0 : 0.0);
+    w[order[k]] = 0.5 * (next - prev) * M_PI / 180.0;
+  }
+  return w;
+}
+
+}  // namespace
+
+std::vector<SeawayResponse> seaway_statistics(const SeakeepingResults& r, const std::vector<Seaway>& seaways, const Fluid& fluid,
+                                              std::vector<std::string>* warnings) {
+  std::vector<SeawayResponse> out;
+  const std::vector<double> widths = heading_widths(r.heading_deg);
+  const double wmin = *std::min_element(r.omega_rad_s.begin(), r.omega_rad_s.end()),
+               wmax = *std::max_element(r.omega_rad_s.begin(), r.omega_rad_s.end());
+  for (std::size_t q = 0; q < seaways.size(); ++q) {
+    const Seaway& sea = seaways[q];
+    // the share of the sea's energy the computed frequencies miss (PDStrip warns likewise)
+    const double total = spectral_moment(*sea.spectrum, 0, 0.02, 4.0, 40000) + spectral_moment(*sea.spectrum, 0, 4.0, 200.0, 20000);
+    const double inside = spectral_moment(*sea.spectrum, 0, wmin, wmax, 20000);
+    if (warnings && total > 0 && 1.0 - inside / total > 0.01) {
+      char b[256];
+      std::snprintf(b, sizeof b, "seaway '%s': %.1f %% of the spectrum's energy lies outside the computed frequencies %.3g-%.3g rad/s",
+                    sea.name.c_str(), 100 * (1.0 - inside / total), wmin, wmax);
+      warnings->push_back(b);
+    }
+    // heading weights: one heading (long-crested) or the spreading over the grid
+    std::vector<double> weight(r.heading_deg.size(), 0.0);
+    if (!sea.spreading) {
+      bool found = false;
+      for (std::size_t h = 0; h < r.heading_deg.size(); ++h)
+        if (std::abs(std::remainder(r.heading_deg[h] - sea.main_heading_deg, 360.0)) < 1e-9) {
+          weight[h] = 1.0;
+          found = true;
+        }
+      if (!found)
+        throw std::invalid_argument("seaway '" + sea.name + "': the main heading " + std::to_string(sea.main_heading_deg) +
+                                    " deg is not one of the solved headings (a long-crested sea needs it)");
+    } else {
+      double sum = 0;
+      for (std::size_t h = 0; h < r.heading_deg.size(); ++h) {
+        weight[h] = sea.spreading->density((r.heading_deg[h] - sea.main_heading_deg) * M_PI / 180.0) * widths[h];
+        sum += weight[h];
+      }
+      if (warnings && std::abs(sum - 1.0) > 0.05) {
+        char b[256];
+        std::snprintf(b, sizeof b, "seaway '%s': the solved headings carry %.3g of the spreading (1 wanted): add headings around %.4g deg",
+                      sea.name.c_str(), sum, sea.main_heading_deg);
+        warnings->push_back(b);
+      }
+    }
+    for (std::size_t d = 0; d < r.drift_deg.size(); ++d)
+      for (std::size_t s = 0; s < r.speed_m_s.size(); ++s)
+        for (int frame = 0; frame < 2; ++frame)
+          for (int j = 0; j < 5; ++j) {
+            SeawayResponse sr{d, s, q, frame == 1, j, {}};
+            for (std::size_t h = 0; h < r.heading_deg.size(); ++h) {
+              if (weight[h] == 0.0) continue;
+              std::vector<double> w;
+              std::vector<std::complex<double>> tf;
+              for (std::size_t i = 0; i < r.omega_rad_s.size(); ++i) {
+                const ConditionResult& c = r.at(d, s, h, i);
+                if (!c.solved) continue;  // |omega_e| below the threshold: counted as no response
+                w.push_back(r.omega_rad_s[i]);
+                tf.push_back(frame ? c.motion_hull(j) : c.motion_travel(j));
+              }
+              if (w.size() < 2) continue;
+              const ResponseStatistics m = long_crested_statistics(w, tf, r.speed_m_s[s], r.heading_deg[h] * M_PI / 180.0, *sea.spectrum, fluid);
+              sr.stats.m0 += weight[h] * m.m0;
+              sr.stats.m1 += weight[h] * m.m1;
+              sr.stats.m2 += weight[h] * m.m2;
+              sr.stats.m4 += weight[h] * m.m4;
+            }
+            out.push_back(sr);
+          }
+  }
+  return out;
+}
+
+}  // namespace driftstrip
