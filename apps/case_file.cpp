@@ -206,11 +206,11 @@ SolveCase parse_case(const std::string& text, const std::string& path, bool chec
   const fs::path dir = fs::absolute(path).parent_path();
   auto resolve = [&](const std::string& p) { return fs::path(p).is_absolute() ? p : (dir / p).lexically_normal().string(); };
 
-  const std::set<std::string> known_tables{"hull", "mass", "environment", "sections", "damping", "conditions", "output", "seaway"};
+  const std::set<std::string> known_tables{"hull", "mass", "environment", "sections", "damping", "conditions", "output", "seaway", "points"};
   for (const auto& [k, v] : root)
     if (!known_tables.count(std::string(k.str())))
       throw InputError(path + ":" + std::to_string(v.source().begin.line) + ": unknown table or key '" + std::string(k.str()) +
-                       "' (known: [hull], [mass], [environment], [sections], [damping], [conditions], [output], [[seaway]])");
+                       "' (known: [hull], [mass], [environment], [sections], [damping], [conditions], [output], [[seaway]], [[points]])");
   auto table_of = [&](const char* name) -> const toml::table* {
     const toml::node* n = root.get(name);
     if (!n) return nullptr;
@@ -407,6 +407,22 @@ SolveCase parse_case(const std::string& text, const std::string& path, bool chec
       }
       s.no_unknown_keys();
       c.seaways.push_back(w);
+    }
+  }
+  if (const toml::node* n = root.get("points")) {
+    const toml::array* list = n->as_array();
+    if (!list || !list->is_array_of_tables())
+      throw InputError(path + ":" + std::to_string(n->source().begin.line) + ": 'points' must be a list of tables [[points]]");
+    for (std::size_t i = 0; i < list->size(); ++i) {
+      Section s((*list)[i].as_table(), "points", path);
+      s.set_hint("name, x_m, y_m, z_m");
+      SolveCase::Point p;
+      p.name = s.string("name").value_or("point " + std::to_string(i + 1));
+      if (p.name.find(',') != std::string::npos) s.fail("name", "a point's name may not hold a comma (it is a CSV value)");
+      p.design_m = Eigen::Vector3d(s.required_number("x_m", "x from midship (m)"), s.required_number("y_m", "y to port (m)"),
+                                   s.required_number("z_m", "z above the baseline (m)"));
+      s.no_unknown_keys();
+      c.points.push_back(p);
     }
   }
   return c;

@@ -61,8 +61,13 @@ struct SolveCase {
   bool plots = true;
   bool offsets = true;  ///< write the offset table and body plan per drift angle
   bool wamit = false;   ///< write WAMIT-format files per drift angle and speed (docs/formats.md#wamit-files)
-  // [[seaway]]
+  // [[seaway]], [[points]]
   std::vector<SeawaySpec> seaways;  ///< sea states for statistics.csv
+  struct Point {
+    std::string name;
+    Eigen::Vector3d design_m;  ///< design frame: x from midship, y to port, z above the baseline
+  };
+  std::vector<Point> points;  ///< where statistics.csv gives displacements and accelerations
   /// Line of each key given, as "table.key" (e.g. "hull.draft_m"), for messages about values that are
   /// read correctly but turn out unusable later (an unstable KG, a draft above the deck).
   std::map<std::string, int> key_lines;

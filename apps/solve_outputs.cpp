@@ -86,19 +86,24 @@ void write_statistics(const SeakeepingResults& res, const SolveCase& c, const st
   std::vector<std::string> warnings;
   std::vector<SeawayResponse> stats;
   try {
-    stats = seaway_statistics(res, seaways, c.fluid, &warnings);
+    std::vector<ResponsePoint> points;
+    for (const auto& p : c.points) points.push_back({p.name, p.design_m - Eigen::Vector3d(0, 0, c.draft_m)});  // hull frame
+    stats = seaway_statistics(res, seaways, c.fluid, &warnings, points);
   } catch (const std::invalid_argument& e) {
     throw InputError(c.case_path + ": [[seaway]]: " + e.what());
   }
   for (const auto& w : warnings) fmt::print(stderr, "warning: {}\n", w);
   std::ostringstream o;
-  o << "seaway,spectrum,hs_m,main_heading_deg,drift_deg,froude,speed_m_s,frame,mode,unit,rms,significant,tz_s,mpm_3h\n";
+  o << "seaway,spectrum,hs_m,main_heading_deg,drift_deg,froude,speed_m_s,point,frame,quantity,unit,rms,significant,tz_s,mpm_3h\n";
+  const char* point_quantities[kPointQuantities] = {"displacement_x", "displacement_y", "displacement_z",
+                                                    "acceleration_x", "acceleration_y", "acceleration_z"};
   for (const SeawayResponse& s : stats) {
     const SeawaySpec& w = c.seaways[s.seaway];
     const double fr = res.speed_m_s[s.speed] / std::sqrt(c.fluid.g_m_s2 * c.lpp_m);
     o << w.name << "," << w.spectrum << "," << num10(w.hs_m) << "," << num10(w.main_heading_deg) << "," << num10(res.drift_deg[s.drift])
-      << "," << num10(fr) << "," << num10(res.speed_m_s[s.speed]) << "," << (s.hull_frame ? "hull" : "travel") << "," << kModes[s.mode]
-      << "," << (s.mode < 2 ? "m" : "rad") << "," << num10(s.stats.rms()) << "," << num10(s.stats.significant()) << ","
+      << "," << num10(fr) << "," << num10(res.speed_m_s[s.speed]) << "," << (s.point < 0 ? "G" : c.points[s.point].name) << ","
+      << (s.hull_frame ? "hull" : "travel") << "," << (s.point < 0 ? kModes[s.mode] : point_quantities[s.mode]) << ","
+      << (s.point < 0 ? (s.mode < 2 ? "m" : "rad") : (s.mode < 3 ? "m" : "m/s^2")) << "," << num10(s.stats.rms()) << "," << num10(s.stats.significant()) << ","
       << num10(s.stats.zero_crossing_period_s()) << "," << num10(s.stats.most_probable_maximum(3 * 3600.0)) << "\n";
   }
   write_file_atomic((dir / "statistics.csv").string(), o.str());

@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "solver/pipeline/seaway_statistics.h"
 
+#include "solver/motions/frames.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <numeric>
 #include <stdexcept>
 
@@ -28,8 +31,41 @@ std::vector<double> heading_widths(const std::vector<double>& heading_deg) {
 
 }  // namespace
 
+std::complex<double> point_transfer(const ConditionResult& c, const Eigen::Vector3d& g_t, double beta, const Eigen::Vector3d& p_h,
+                                    PointQuantity q, double g) {
+  using C = std::complex<double>;
+  const double cb = std::cos(beta), sb = std::sin(beta);
+  // the point in travel axes (travel = hull turned by +beta: docs/conventions.md)
+  const Eigen::Vector3d p(cb * p_h.x() + sb * p_h.y(), -sb * p_h.x() + cb * p_h.y(), p_h.z());
+  const Vector5cd& m = c.motion_travel;  // sway, heave at G; roll, pitch, yaw
+  const C phi = m(2), theta = m(3), psi = m(4);
+  // translations of the origin from those of G: xi_O = xi_G - theta_vec x r_G (surge of the origin: not solved, 0)
+  const C sway_o = m(0) - (psi * g_t.x() - phi * g_t.z()), heave_o = m(1) - (phi * g_t.y() - theta * g_t.x());
+  // at the point: xi_P = xi_O + theta_vec x r_P (written out: Eigen's cross conjugates complex operands)
+  const C xt = theta * p.z() - psi * p.y(), yt = sway_o + psi * p.x() - phi * p.z(), zt = heave_o + phi * p.y() - theta * p.x();
+  // hull components: v_h = R(beta) v_t
+  const C xh = cb * xt - sb * yt, yh = sb * xt + cb * yt;
+  const C roll_h = c.motion_hull(2), pitch_h = c.motion_hull(3);
+  const double w2 = c.omega_e_rad_s * c.omega_e_rad_s;  // a = -omega_e^2 xi (the sign of omega_e does not matter)
+  switch (q) {
+    case PointQuantity::DisplacementX:
+      return xh;
+    case PointQuantity::DisplacementY:
+      return yh;
+    case PointQuantity::DisplacementZ:
+      return zt;
+    case PointQuantity::AccelerationX:
+      return -w2 * xh - g * pitch_h;
+    case PointQuantity::AccelerationY:
+      return -w2 * yh + g * roll_h;
+    case PointQuantity::AccelerationZ:
+      return -w2 * zt;
+  }
+  return 0.0;
+}
+
 std::vector<SeawayResponse> seaway_statistics(const SeakeepingResults& r, const std::vector<Seaway>& seaways, const Fluid& fluid,
-                                              std::vector<std::string>* warnings) {
+                                              std::vector<std::string>* warnings, const std::vector<ResponsePoint>& points) {
   std::vector<SeawayResponse> out;
   const std::vector<double> widths = heading_widths(r.heading_deg);
   const double wmin = *std::min_element(r.omega_rad_s.begin(), r.omega_rad_s.end()),
@@ -71,29 +107,40 @@ std::vector<SeawayResponse> seaway_statistics(const SeakeepingResults& r, const 
       }
     }
     for (std::size_t d = 0; d < r.drift_deg.size(); ++d)
-      for (std::size_t s = 0; s < r.speed_m_s.size(); ++s)
-        for (int frame = 0; frame < 2; ++frame)
-          for (int j = 0; j < 5; ++j) {
-            SeawayResponse sr{d, s, q, frame == 1, j, {}};
-            for (std::size_t h = 0; h < r.heading_deg.size(); ++h) {
-              if (weight[h] == 0.0) continue;
-              std::vector<double> w;
-              std::vector<std::complex<double>> tf;
-              for (std::size_t i = 0; i < r.omega_rad_s.size(); ++i) {
-                const ConditionResult& c = r.at(d, s, h, i);
-                if (!c.solved) continue;  // |omega_e| below the threshold: counted as no response
-                w.push_back(r.omega_rad_s[i]);
-                tf.push_back(frame ? c.motion_hull(j) : c.motion_travel(j));
-              }
-              if (w.size() < 2) continue;
-              const ResponseStatistics m = long_crested_statistics(w, tf, r.speed_m_s[s], r.heading_deg[h] * M_PI / 180.0, *sea.spectrum, fluid);
-              sr.stats.m0 += weight[h] * m.m0;
-              sr.stats.m1 += weight[h] * m.m1;
-              sr.stats.m2 += weight[h] * m.m2;
-              sr.stats.m4 += weight[h] * m.m4;
+      for (std::size_t s = 0; s < r.speed_m_s.size(); ++s) {
+        // the responses: the ten motions at G (two frames), then the quantities of each point
+        auto response = [&](SeawayResponse sr, const std::function<std::complex<double>(const ConditionResult&)>& transfer) {
+          for (std::size_t h = 0; h < r.heading_deg.size(); ++h) {
+            if (weight[h] == 0.0) continue;
+            std::vector<double> w;
+            std::vector<std::complex<double>> tf;
+            for (std::size_t i = 0; i < r.omega_rad_s.size(); ++i) {
+              const ConditionResult& c = r.at(d, s, h, i);
+              if (!c.solved) continue;  // |omega_e| below the threshold: counted as no response
+              w.push_back(r.omega_rad_s[i]);
+              tf.push_back(transfer(c));
             }
-            out.push_back(sr);
+            if (w.size() < 2) continue;
+            const ResponseStatistics m = long_crested_statistics(w, tf, r.speed_m_s[s], r.heading_deg[h] * M_PI / 180.0, *sea.spectrum, fluid);
+            sr.stats.m0 += weight[h] * m.m0;
+            sr.stats.m1 += weight[h] * m.m1;
+            sr.stats.m2 += weight[h] * m.m2;
+            sr.stats.m4 += weight[h] * m.m4;
           }
+          out.push_back(sr);
+        };
+        for (int frame = 0; frame < 2; ++frame)
+          for (int j = 0; j < 5; ++j)
+            response({d, s, q, frame == 1, j, -1, {}},
+                     [&](const ConditionResult& c) { return frame ? c.motion_hull(j) : c.motion_travel(j); });
+        const Eigen::Vector3d& g_t = r.drifts[d].mass_travel.cog_m;
+        const double beta = drift_angle_rad(r.drifts[d].table);
+        for (std::size_t p = 0; p < points.size(); ++p)
+          for (int k = 0; k < kPointQuantities; ++k)
+            response({d, s, q, true, k, static_cast<int>(p), {}}, [&](const ConditionResult& c) {
+              return point_transfer(c, g_t, beta, points[p].position_m, static_cast<PointQuantity>(k), fluid.g_m_s2);
+            });
+      }
   }
   return out;
 }

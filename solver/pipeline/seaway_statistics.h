@@ -21,19 +21,39 @@ struct Seaway {
   double main_heading_deg = 180;  ///< where the waves travel, from the direction of travel (conventions)
 };
 
+/// A point of the ship where the responses are wanted (a bridge wing, the bow, a crane tip).
+struct ResponsePoint {
+  std::string name;
+  Eigen::Vector3d position_m;  ///< hull frame: x forward from midship, y to port, z up from the calm waterline
+};
+
+/// Point quantities, hull axes: displacements, and the specific forces a - g_body a passenger or a cargo feels
+/// (seakeeping criteria's accelerations): longitudinal a_x - g theta, lateral a_y + g phi, vertical a_z (the gravity
+/// component along the tilted deck of pitch theta, bow down, and roll phi, port up; docs/theory.md section 7).
+enum class PointQuantity { DisplacementX, DisplacementY, DisplacementZ, AccelerationX, AccelerationY, AccelerationZ };
+inline constexpr int kPointQuantities = 6;
+
 /// The statistics of one response in one sea state.
 struct SeawayResponse {
   std::size_t drift = 0, speed = 0, seaway = 0;  ///< indices into the results' dimensions and the seaways
   bool hull_frame = false;
-  int mode = 0;  ///< 0 sway .. 4 yaw (motions at the centre of gravity)
+  int mode = 0;    ///< 0 sway .. 4 yaw (motions at the centre of gravity), or the PointQuantity at a point
+  int point = -1;  ///< -1: the centre of gravity's motions; else the index into the points
   ResponseStatistics stats;
 };
+
+/// The transfer function of a point quantity at one wave (per unit wave amplitude), from the travel-frame motions.
+/// The travel-frame surge of the origin is not solved (strip theory) and taken as zero.
+/// @param[in] c the wave @param[in] cog_travel centre of gravity, travel axes @param[in] drift_rad beta
+/// @param[in] p the point, hull frame @param[in] q quantity @param[in] g gravity
+std::complex<double> point_transfer(const ConditionResult& c, const Eigen::Vector3d& cog_travel, double drift_rad,
+                                    const Eigen::Vector3d& p, PointQuantity q, double g);
 
 /// The statistics of every motion of every drift angle and speed in every sea state.
 /// @param[in] r results (its omega grid is the integration grid) @param[in] seaways sea states @param[in] fluid gravity
 /// @param[out] warnings energy of a spectrum outside the computed frequencies (> 1 %), spreading outside the headings
 /// @throws std::invalid_argument for a long-crested main heading that is not one of the results' headings
 std::vector<SeawayResponse> seaway_statistics(const SeakeepingResults& r, const std::vector<Seaway>& seaways, const Fluid& fluid,
-                                              std::vector<std::string>* warnings);
+                                              std::vector<std::string>* warnings, const std::vector<ResponsePoint>& points = {});
 
 }  // namespace driftstrip

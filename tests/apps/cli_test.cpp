@@ -451,7 +451,8 @@ TEST(Cli, SeawayStatistics) {
   const std::string out = ::testing::TempDir() + "/driftstrip_seaways";
   std::filesystem::remove_all(out);
   const std::string c = write_case("seaways.toml", "", "");
-  edit_file(c, "[sections]", "[[seaway]]\nname = \"head\"\nhs_m = 0.05\ntp_s = 1.6\nmain_heading_deg = 180\n"
+  edit_file(c, "[sections]", "[[points]]\nname = \"bow\"\nx_m = 1.4\ny_m = 0\nz_m = 0.25\n"
+                             "[[seaway]]\nname = \"head\"\nhs_m = 0.05\ntp_s = 1.6\nmain_heading_deg = 180\n"
                              "[[seaway]]\nname = \"spread\"\nspectrum = \"ittc\"\nhs_m = 0.05\ntz_s = 1.2\nmain_heading_deg = 160\n"
                              "spreading = \"cos-2s\"\ns = 10\n[sections]");
   const RunResult r = run("solve " + c + " -o " + out);
@@ -459,10 +460,11 @@ TEST(Cli, SeawayStatistics) {
   EXPECT_NE(r.out.find("lies outside the computed frequencies"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("the solved headings carry"), std::string::npos) << r.out;  // two headings cannot hold cos-2s
   const std::string csv = slurp(out + "/statistics.csv");
-  EXPECT_EQ(csv.rfind("seaway,spectrum,hs_m,main_heading_deg,drift_deg,froude,speed_m_s,frame,mode,unit,rms,significant,", 0), 0u);
-  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 2 * 1 * 1 * 2 * 5);
+  EXPECT_EQ(csv.rfind("seaway,spectrum,hs_m,main_heading_deg,drift_deg,froude,speed_m_s,point,frame,quantity,unit,rms,significant,", 0), 0u);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 2 * 1 * 1 * (2 * 5 + 6));  // seaways x drift x speed x (motions + point)
   EXPECT_EQ(csv.find("nan"), std::string::npos);
   EXPECT_NE(csv.find("head,jonswap,0.05,180,0,0.2,"), std::string::npos) << csv.substr(0, 400);
+  EXPECT_NE(csv.find(",bow,hull,acceleration_z,m/s^2,"), std::string::npos) << csv;
   const std::string bad = write_case("seaways_bad.toml", "", "");
   edit_file(bad, "[sections]", "[[seaway]]\nhs_m = 1\ntp_s = 8\nmain_heading_deg = 90\n[sections]");
   const RunResult b = run("solve " + bad + " -o " + out + "_bad");

@@ -10,6 +10,7 @@
 
 #include "geometry/hydrostatics.h"
 #include "geometry/mesh_io.h"
+#include "solver/motions/frames.h"
 #include "solver/pipeline/seakeeping_case.h"
 
 namespace driftstrip {
@@ -71,6 +72,34 @@ TEST(SeawayStatistics, LongCrestedAndTheNarrowSpreadingLimit) {
       prev = dev;
     }
   }
+}
+
+TEST(SeawayStatistics, PointQuantitiesFollowTheRigidBody) {
+  // At the centre of gravity the point's displacements are the hull-frame motions at G (sway with the travel-frame
+  // surge of the rotations, heave); a point off G adds theta x r; accelerations are -omega_e^2 xi with the gravity
+  // component of roll on the lateral one (f_y = a_y + g phi) and of pitch on the longitudinal one (f_x = a_x - g theta).
+  ConditionResult c;
+  c.omega_e_rad_s = 0.7;
+  c.motion_travel << Complex(0.3, 0.1), Complex(0.8, -0.2), Complex(0.02, 0.01), Complex(-0.01, 0.004), Complex(0.003, -0.002);
+  const double beta = 8 * M_PI / 180, g = 9.81;
+  const Eigen::Vector3d g_t(-2.0, 0.4, 0.3);  // G in travel axes
+  const Complex surge_g = c.motion_travel(3) * g_t.z() - c.motion_travel(4) * g_t.y();
+  c.motion_hull = travel_to_hull(c.motion_travel, beta, surge_g);
+  const double cb = std::cos(beta), sb = std::sin(beta);
+  const Eigen::Vector3d g_h(cb * g_t.x() - sb * g_t.y(), sb * g_t.x() + cb * g_t.y(), g_t.z());  // hull axes
+  auto at = [&](const Eigen::Vector3d& p, PointQuantity q) { return point_transfer(c, g_t, beta, p, q, g); };
+  EXPECT_NEAR(std::abs(at(g_h, PointQuantity::DisplacementY) - c.motion_hull(0)), 0.0, 1e-14);
+  EXPECT_NEAR(std::abs(at(g_h, PointQuantity::DisplacementZ) - c.motion_hull(1)), 0.0, 1e-14);
+  EXPECT_NEAR(std::abs(at(g_h, PointQuantity::AccelerationZ) + 0.49 * c.motion_hull(1)), 0.0, 1e-14);
+  EXPECT_NEAR(std::abs(at(g_h, PointQuantity::AccelerationY) - (-0.49 * c.motion_hull(0) + g * c.motion_hull(2))), 0.0, 1e-14);
+  // 10 m to port of G in hull axes: heave + roll_h * 10 (the hull-frame roll lifts the port side)
+  const Eigen::Vector3d port = g_h + Eigen::Vector3d(0, 10, 0);
+  EXPECT_NEAR(std::abs(at(port, PointQuantity::DisplacementZ) - (c.motion_hull(1) + 10.0 * c.motion_hull(2))), 0.0, 1e-13);
+  // 20 m forward of G: heave - pitch_h * 20 (bow down for pitch > 0), and f_x carries -g pitch_h
+  const Eigen::Vector3d bow = g_h + Eigen::Vector3d(20, 0, 0);
+  EXPECT_NEAR(std::abs(at(bow, PointQuantity::DisplacementZ) - (c.motion_hull(1) - 20.0 * c.motion_hull(3))), 0.0, 1e-13);
+  EXPECT_NEAR(std::abs(at(bow, PointQuantity::AccelerationX) - (-0.49 * at(bow, PointQuantity::DisplacementX) - g * c.motion_hull(3))), 0.0,
+              1e-14);
 }
 
 }  // namespace
