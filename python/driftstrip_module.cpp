@@ -7,7 +7,9 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <cstddef>
 #include <memory>
 #include <thread>
@@ -59,6 +61,16 @@ py::array_t<T> scalars(const SeakeepingResults& r, F f) {
   T* p = a.mutable_data();
   for (std::size_t i = 0; i < r.size(); ++i) p[i] = f(r.data()[i]);
   return a;
+}
+
+/// A dimension given from Python: not empty, finite, at least `lowest`, no value twice (as the case file requires).
+void check_values(const std::vector<double>& v, const std::string& name, double lowest) {
+  if (v.empty()) throw InputError(name + ": the list is empty");
+  std::vector<double> s = v;
+  for (double x : s)
+    if (!std::isfinite(x) || x < lowest) throw InputError(name + ": " + std::to_string(x) + " is not an allowed value");
+  std::sort(s.begin(), s.end());
+  if (std::adjacent_find(s.begin(), s.end()) != s.end()) throw InputError(name + ": a value is repeated");
 }
 
 py::array_t<double> matrix(const Matrix5d& m) {
@@ -334,21 +346,27 @@ PYBIND11_MODULE(_driftstrip, m) {
           "drift_deg", [](const app::PreparedCase& c) { return c.sc.drift_deg; },
           [](app::PreparedCase& c, std::vector<double> v) {
             if (c.sc.table) throw InputError("a case from an offset table has only its own drift angle");
+            check_values(v, "drift_deg", -90.0);
             for (double b : v)
-              if (!(std::abs(b) < 90)) throw InputError("drift angles must lie strictly between -90 and 90 degrees");
+              if (!(std::abs(b) < 90)) throw InputError("drift_deg: drift angles must lie strictly between -90 and 90 degrees");
             c.sc.drift_deg = std::move(v);
           })
       .def_property(
           "heading_deg", [](const app::PreparedCase& c) { return c.sc.heading_deg; },
-          [](app::PreparedCase& c, std::vector<double> v) { c.sc.heading_deg = std::move(v); })
+          [](app::PreparedCase& c, std::vector<double> v) {
+            check_values(v, "heading_deg", -1e300);
+            c.sc.heading_deg = std::move(v);
+          })
       .def_property(
           "speed_m_s", [](const app::PreparedCase& c) { return c.sc.speed_m_s; },
-          [](app::PreparedCase& c, std::vector<double> v) { c.sc.speed_m_s = std::move(v); })
+          [](app::PreparedCase& c, std::vector<double> v) {
+            check_values(v, "speed_m_s", 0.0);
+            c.sc.speed_m_s = std::move(v);
+          })
       .def_property(
           "omega", [](const app::PreparedCase& c) { return c.sc.omega_rad_s; },
           [](app::PreparedCase& c, std::vector<double> v) {
-            for (double w : v)
-              if (!(w > 0)) throw InputError("wave frequencies must be positive");
+            check_values(v, "omega", 1e-300);
             c.sc.omega_rad_s = std::move(v);
           })
       .def_property_readonly("lpp_m", [](const app::PreparedCase& c) { return c.sc.lpp_m; })

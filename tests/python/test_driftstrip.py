@@ -167,6 +167,10 @@ def test_progress_and_a_changed_case():
     assert r.motion_hull.shape == (2, 2, 1, 2, 5)
     with pytest.raises(driftstrip.InputError):
         case.drift_deg = [95.0]
+    with pytest.raises(driftstrip.InputError, match="repeated"):
+        case.heading_deg = [180.0, 180.0]
+    with pytest.raises(driftstrip.InputError):
+        case.omega = [0.5, float("nan")]
 
 
 def test_ctrl_c_stops_a_long_solve():
