@@ -50,26 +50,40 @@ void apply_frame(TriangleMesh& mesh, const MeshFrame& frame) {
 }
 
 int weld_vertices(TriangleMesh& mesh) {
-  // Sort the vertex indices by coordinates and give equal runs one id: O(V log V) and no node
-  // allocations (an STL of 1M triangles carries 3M vertices). Ids follow the first appearance in
-  // the file, so the welded order does not depend on the sort.
+  // An open-addressing hash of the coordinates gives each vertex the smallest index with the same
+  // coordinates: time linear in the vertices (an STL of 1M triangles carries 3M), no node allocations.
+  // Ids follow the first appearance in the file. Coordinates compare by value (-0.0 equals 0.0: the
+  // hash is taken of x + 0.0, which turns -0.0 into +0.0; NaN never reaches here, load_mesh refuses it).
   const std::size_t n = mesh.vertices.size();
-  std::vector<std::uint32_t> order(n);
-  std::iota(order.begin(), order.end(), 0u);
-  auto less = [&](std::uint32_t i, std::uint32_t j) {
-    const auto& a = mesh.vertices[i];
-    const auto& b = mesh.vertices[j];
-    if (a.x() != b.x()) return a.x() < b.x();
-    if (a.y() != b.y()) return a.y() < b.y();
-    if (a.z() != b.z()) return a.z() < b.z();
-    return i < j;
+  std::size_t cap = 16;
+  while (cap < 2 * n) cap <<= 1;
+  std::vector<std::uint32_t> slot(cap, UINT32_MAX);
+  auto bits = [](double v) {
+    v += 0.0;
+    std::uint64_t b;
+    std::memcpy(&b, &v, sizeof b);
+    return b;
   };
-  std::sort(order.begin(), order.end(), less);
+  auto hash = [&](const Eigen::Vector3d& p) {
+    std::uint64_t h = bits(p.x()) * 0x9E3779B97F4A7C15ull;
+    h = (h ^ (h >> 29) ^ bits(p.y())) * 0xBF58476D1CE4E5B9ull;
+    h = (h ^ (h >> 32) ^ bits(p.z())) * 0x94D049BB133111EBull;
+    return static_cast<std::size_t>(h ^ (h >> 31));
+  };
   std::vector<std::uint32_t> first(n);  // for each vertex, the smallest index with the same coordinates
-  for (std::size_t k = 0; k < n;) {
-    std::size_t m = k;
-    while (m < n && mesh.vertices[order[m]] == mesh.vertices[order[k]]) first[order[m++]] = order[k];
-    k = m;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3d& p = mesh.vertices[i];
+    for (std::size_t s = hash(p) & (cap - 1);; s = (s + 1) & (cap - 1)) {
+      if (slot[s] == UINT32_MAX) {
+        slot[s] = static_cast<std::uint32_t>(i);
+        first[i] = static_cast<std::uint32_t>(i);
+        break;
+      }
+      if (mesh.vertices[slot[s]] == p) {
+        first[i] = slot[s];
+        break;
+      }
+    }
   }
   std::vector<int> remap(n, -1);
   std::vector<Eigen::Vector3d> unique;

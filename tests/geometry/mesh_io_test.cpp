@@ -89,6 +89,19 @@ TEST(MeshIo, BadFilesGiveClearErrors) {
   }
 }
 
+TEST(MeshIo, WeldKeepsFirstAppearanceAndMergesSignedZeros) {
+  // two triangles sharing an edge, one corner written as -0.0 in the second: merged; the vertices are numbered in
+  // the order they first appear (6 distinct points); a degenerate face (two equal corners) is dropped and counted
+  TriangleMesh m;
+  m.vertices = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {0, -0.0, 1}, {0, 1, 0}, {1, 1, 1}, {2, 2, 2}, {2, 2, 2}, {3, 3, 3}};
+  m.faces = {{0, 1, 2}, {3, 4, 5}, {6, 7, 8}};
+  EXPECT_EQ(weld_vertices(m), 1);
+  ASSERT_EQ(m.vertices.size(), 6u);
+  EXPECT_EQ(m.vertices[3], Eigen::Vector3d(1, 1, 1));
+  ASSERT_EQ(m.faces.size(), 2u);
+  EXPECT_EQ(m.faces[1], (std::array<int, 3>{2, 1, 3}));
+}
+
 TEST(MeshIo, StlIsWelded) {
   TempDir dir;
   const TriangleMesh box = testing::box_mesh(2, 1, 1);
