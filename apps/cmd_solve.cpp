@@ -72,6 +72,7 @@ int run_solve(const SolveArgs& a) {
   report.results = &res;
   report.body_plan = c.offsets && !tables.empty();
   write_tables(res, report, tmp);
+  write_roll_damping(res, pc, c, tmp);
   if (c.wamit) write_wamit_sets(res, pc.sc, tmp);
   if (!c.seaways.empty()) write_statistics(res, c, tmp);
   if (report.body_plan) write_file_atomic((tmp / "offsets/body_plan.svg").string(), offsets_svg(tables, table_labels));

@@ -10,6 +10,7 @@
 #include "apps/cli_common.h"
 #include "apps/wamit_output.h"
 #include "geometry/atomic_file.h"
+#include "solver/motions/frames.h"
 
 namespace driftstrip::app {
 namespace {
@@ -81,6 +82,33 @@ void write_tables(const SeakeepingResults& res, const SolveReport& scales, const
   write_file_atomic((dir / "coefficients.csv").string(), coef.str());
 }
 
+void write_roll_damping(const SeakeepingResults& res, const PreparedCase& pc, const SolveCase& c, const std::filesystem::path& dir) {
+  std::ostringstream o;
+  o << "drift_deg,froude,speed_m_s,heading_deg,omega_rad_s,omega_e_rad_s,model,b44_potential_n_m_s,b44_added_n_m_s,b44_total_n_m_s,"
+       "b44_hat_total,fraction_of_critical_total\n";
+  const double rho = c.fluid.rho_kg_m3, g = c.fluid.g_m_s2, V = pc.sc.hydro_hull.volume_m3, B = pc.breadth_m;
+  const double hat = std::sqrt(B / (2 * g)) / (rho * V * B * B);
+  const double c44 = res.restoring_matrix_hull(2, 2), m44 = res.mass_matrix_hull(2, 2);
+  const std::string model = pc.sc.roll_damping ? pc.sc.roll_damping->name() : "none";
+  for (std::size_t d = 0; d < res.drift_deg.size(); ++d) {
+    const double beta = drift_angle_rad(res.drifts[d].table);
+    for (std::size_t s = 0; s < res.speed_m_s.size(); ++s)
+      for (std::size_t h = 0; h < res.heading_deg.size(); ++h)
+        for (std::size_t w = 0; w < res.omega_rad_s.size(); ++w) {
+          const ConditionResult& r = res.at(d, s, h, w);
+          if (!r.solved) continue;
+          const double bp = travel_to_hull_matrix(r.damping, beta)(2, 2), a44 = travel_to_hull_matrix(r.added_mass, beta)(2, 2);
+          const double total = bp + r.added_roll_damping;
+          const double critical = 2 * std::sqrt(std::max(0.0, c44 * (m44 + a44)));
+          o << num10(res.drift_deg[d]) << "," << num10(r.froude) << "," << num10(res.speed_m_s[s]) << "," << num10(res.heading_deg[h]) << ","
+            << num10(res.omega_rad_s[w]) << "," << num10(r.omega_e_rad_s) << "," << model << "," << num10(bp) << ","
+            << num10(r.added_roll_damping) << "," << num10(total) << "," << num10(total * hat) << ","
+            << num10(critical > 0 ? total / critical : 0.0) << "\n";
+        }
+  }
+  write_file_atomic((dir / "roll_damping.csv").string(), o.str());
+}
+
 void write_statistics(const SeakeepingResults& res, const SolveCase& c, const std::filesystem::path& dir) {
   const std::vector<Seaway> seaways = case_seaways(c);
   std::vector<std::string> warnings;
@@ -143,7 +171,10 @@ nlohmann::json summary_json(const SolveCase& c, const PreparedCase& pc, const Se
       {"excitation.csv",
        "exciting forces (N/m) and moments (N m/m) about the origin per wave amplitude; amplitude_nondim: sway, heave / "
        "(rho g A L B), roll / (rho g A L B^2), pitch, yaw / (rho g A L^2 B)"},
-      {"coefficients.csv", "3D added mass and damping, travel axes, about the origin (midship, waterline), SI"}};
+      {"coefficients.csv", "3D added mass and damping, travel axes, about the origin (midship, waterline), SI"},
+      {"roll_damping.csv",
+       "hull-frame roll damping per wave: potential (strip theory), added (the [damping] model), B44_hat = B44 / (rho V B^2) "
+       "sqrt(B / (2 g)) and the equivalent fraction of critical B44 / (2 sqrt(C44 (M44 + A44)))"}};
   summary["case"] = c.case_path;
   summary["hull"] = c.mesh_path.empty() ? c.offsets_path : c.mesh_path;
   summary["hydrostatics"] = {

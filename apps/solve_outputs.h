@@ -14,6 +14,11 @@ namespace driftstrip::app {
 /// raos.csv, excitation.csv and coefficients.csv into `dir`; a note on standard error for each skipped wave.
 void write_tables(const SeakeepingResults& res, const SolveReport& scales, const std::filesystem::path& dir);
 
+/// roll_damping.csv: per drift angle, speed, heading and wave the hull-frame roll damping the motions used: the
+/// potential (strip theory) part, the added (viscous) model's part, B44_hat = B44 / (rho V B^2) sqrt(B / (2 g)) and the
+/// equivalent fraction of critical B44 / (2 sqrt(C44 (M44 + A44))).
+void write_roll_damping(const SeakeepingResults& res, const PreparedCase& pc, const SolveCase& c, const std::filesystem::path& dir);
+
 /// statistics.csv: the statistics of every motion in every sea state of the case (seaway_statistics), warnings on
 /// standard error.
 void write_statistics(const SeakeepingResults& res, const SolveCase& c, const std::filesystem::path& dir);

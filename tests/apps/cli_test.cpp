@@ -473,6 +473,31 @@ TEST(Cli, SeawayStatistics) {
       << b.out;
 }
 
+TEST(Cli, RollDampingTableShowsTheDampingUsed) {
+  // roll_damping.csv: with the fraction model (0.05 of critical, the default) the added part is exactly 0.05 of
+  // the critical damping 2 sqrt(C44 (M44 + A44)) that the table's own total / fraction implies
+  const std::string out = ::testing::TempDir() + "/driftstrip_roll_damping";
+  std::filesystem::remove_all(out);
+  const RunResult r = run("solve " + write_case("rd.toml", "", "") + " -o " + out);
+  ASSERT_EQ(r.status, 0) << r.out;
+  std::istringstream in(slurp(out + "/roll_damping.csv"));
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line.rfind("drift_deg,froude,speed_m_s,heading_deg,omega_rad_s,omega_e_rad_s,model,b44_potential_n_m_s,", 0), 0u) << line;
+  int rows = 0;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
+    ASSERT_EQ(cells.size(), 12u) << line;
+    EXPECT_EQ(cells[6], "fraction");
+    const double added = std::stod(cells[8]), total = std::stod(cells[9]), fraction = std::stod(cells[11]);
+    EXPECT_NEAR(added / (total / fraction), 0.05, 1e-8) << line;
+    ++rows;
+  }
+  EXPECT_EQ(rows, 2 * 4);  // headings x waves
+}
+
 TEST(Cli, BadCaseFilesNameTheKeyAndLeaveNoOutput) {
   struct Bad {
     std::string from, to, expect;
