@@ -181,11 +181,15 @@ void SeakeepingSolver::interpolate(double w, std::vector<RadiationSolution>& out
   }
 }
 
-StripCoefficients SeakeepingSolver::coefficients(double omega_e, double speed) {
+StripOptions SeakeepingSolver::strip_options() const {
   StripOptions so;
-  so.rho_kg_m3 = p_.bem.rho_kg_m3;
-  so.g_m_s2 = p_.bem.g_m_s2;
+  static_cast<Fluid&>(so) = p_.bem;  // the fluid the sections were solved in
   so.transom_terms = p_.transom_terms;
+  return so;
+}
+
+StripCoefficients SeakeepingSolver::coefficients(double omega_e, double speed) {
+  const StripOptions so = strip_options();
   return strip_coefficients(stations_, sections_at(omega_e), speed, so);
 }
 
@@ -223,10 +227,7 @@ ConditionResult SeakeepingSolver::solve(double speed, double heading_deg, double
     r.omega_e_rad_s = solved_wave.omega_e_rad_s;
   }
   const auto& sections = sections_at(solved_wave.omega_e_rad_s);
-  StripOptions so;
-  so.rho_kg_m3 = p_.bem.rho_kg_m3;
-  so.g_m_s2 = p_.bem.g_m_s2;
-  so.transom_terms = p_.transom_terms;
+  const StripOptions so = strip_options();
   const StripCondition strip = strip_condition(*strip_hull_, sections, solved_wave, so);
   const StripCoefficients& coef = strip.coefficients;
   const WaveExcitation& exc = strip.excitation;

@@ -104,6 +104,8 @@ class SeakeepingSolver {
   const std::vector<RadiationSolution>& sections_at(double omega_e);
   /// Solve all stations at each frequency (threads as in precompute) into the cache.
   void solve_into_cache(const std::vector<double>& omegas, int threads, const std::function<bool()>& cancel);
+  /// The strip options of this problem: the sections' fluid and the transom terms.
+  StripOptions strip_options() const;
   /// Interpolated solutions at omega_e from the frequency grid (4-point Lagrange in omega), written into
   /// out (one per station), reusing its storage.
   void interpolate(double omega_e, std::vector<RadiationSolution>& out) const;
