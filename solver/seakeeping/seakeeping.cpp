@@ -53,6 +53,8 @@ SeakeepingSolver::SeakeepingSolver(SeakeepingProblem problem) : p_(std::move(pro
   strip_hull_ = std::make_unique<StripHull>(stations_);
   mass_ = rigid_body_mass_matrix(p_.mass_travel);
   restoring_ = hydrostatic_restoring(p_.hydro_travel, p_.mass_travel);
+  mass_hull_ = travel_to_hull_matrix(mass_, drift_rad_);  // frequency-independent: once, not per wave
+  restoring_hull_ = travel_to_hull_matrix(restoring_, drift_rad_);
 }
 
 const std::vector<RadiationSolution>& SeakeepingSolver::sections_at(double omega_e) {
@@ -237,7 +239,7 @@ ConditionResult SeakeepingSolver::solve(double speed, double heading_deg, double
   // pitch-pitch sin^2). Applied to the travel-frame roll diagonal instead, it would be taken from a "roll"
   // stiffened by sin^2(beta) of the pitch restoring and would overdamp the roll of a drifting ship.
   const double beta = drift_rad_;
-  const Matrix5d m_h = travel_to_hull_matrix(mass_, beta), c_h = travel_to_hull_matrix(restoring_, beta);
+  const Matrix5d &m_h = mass_hull_, &c_h = restoring_hull_;
   const Matrix5d a_h = travel_to_hull_matrix(coef.added_mass, beta);
   const int roll = index(Mode::Roll);
   Matrix5d b_add_h = Matrix5d::Zero();

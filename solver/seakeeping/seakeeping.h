@@ -114,6 +114,7 @@ class SeakeepingSolver {
   std::vector<StripStation> stations_;
   std::unique_ptr<StripHull> strip_hull_;  ///< frequency-independent strip data of stations_
   Matrix5d mass_, restoring_;
+  Matrix5d mass_hull_, restoring_hull_;  ///< the same turned into hull axes (the roll damping's C44, M44)
   std::map<double, std::vector<RadiationSolution>> cache_;  ///< solved frequencies (grid or direct)
   std::vector<RadiationSolution> interpolated_;             ///< scratch of the last interpolation
   double interpolated_at_ = -1.0;                           ///< its omega_e (< 0: none)
