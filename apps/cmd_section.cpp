@@ -12,6 +12,7 @@
 #include "apps/commands.h"
 #include "geometry/atomic_file.h"
 #include "geometry/offset_table.h"
+#include "solver/section/cross_flow_section.h"
 #include "solver/section/section_bem.h"
 #include "solver/section/section_panels.h"
 #include "solver/strip/strip.h"
@@ -33,6 +34,7 @@ struct SectionArgs {
   std::string output;
   std::vector<double> excitation_heading;
   std::string excitation_output;
+  double cross_flow = 0.0;
 };
 
 SectionGeometry build_geometry(const SectionArgs& a, std::string& what) {
@@ -90,6 +92,10 @@ int run_section(const SectionArgs& a) {
   opt.g_m_s2 = a.g;
   opt.roll_axis_m = Eigen::Vector2d(axis.x(), axis.y());
   opt.remove_irregular_frequencies = !a.no_removal;
+  if (!std::isfinite(a.cross_flow)) throw InputError("--cross-flow-m-s must be a finite speed");
+  if (a.cross_flow != 0.0 && !a.excitation_heading.empty())
+    throw InputError("--excitation-heading is not available with --cross-flow-m-s (the section in a cross-flow has its "
+                     "radiation problem only so far); run the two separately");
   const char* modes[3] = {"sway", "heave", "roll"};
   // Each table in a file of its own that starts with its header row; what it holds goes to standard error.
   fmt::print(stderr, "note: section coefficients per metre of length: {}; rho {}, g {}, roll axis ({}, {}), irregular-frequency "
@@ -102,8 +108,29 @@ int run_section(const SectionArgs& a) {
   o << "omega_rad_s,mode_i,mode_j,added_mass,damping\n";
   std::ostringstream x;
   x << "omega_rad_s,heading_deg,mode,froude_krylov_re,froude_krylov_im,diffraction_re,diffraction_im,amplitude,phase_deg\n";
+  if (a.cross_flow != 0.0)
+    fmt::print(stderr, "note: in a steady cross-flow of {} m/s along +y (the water's velocity past the section), Neumann-Kelvin "
+               "linearisation about the uniform stream, pressure with its convective term; docs/theory.md section 11\n", a.cross_flow);
+  bool noted_upstream = false;
   for (double w : a.omega) {
-    const RadiationSolution r = solve_radiation(geom, w, opt);
+    RadiationSolution r;
+    if (a.cross_flow != 0.0) {
+      CrossFlowRadiation c;
+      try {
+        c = solve_cross_flow_radiation(geom, w, a.cross_flow, opt);
+      } catch (const std::invalid_argument& e) {
+        throw InputError(fmt::format("--omega {} with --cross-flow-m-s {}: {}", w, a.cross_flow, e.what()));
+      }
+      r.added_mass = c.added_mass;
+      r.damping = c.damping;
+      if (std::abs(c.tau) > 0.25 && !noted_upstream) {
+        fmt::print(stderr, "note: tau = omega |W| / g = {:.3f} > 1/4 at omega = {} rad/s: the section radiates no upstream wave "
+                   "there\n", std::abs(c.tau), w);
+        noted_upstream = true;
+      }
+    } else {
+      r = solve_radiation(geom, w, opt);
+    }
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) {
         if (!std::isfinite(r.added_mass(i, j)) || !std::isfinite(r.damping(i, j)))
@@ -175,6 +202,9 @@ void add_section_command(CLI::App& app, int& exit_code) {
   s->add_option("--excitation-heading", sa->excitation_heading, "also the sectional exciting forces at these headings (deg; 90, 270: exact 2D diffraction)")->delimiter(',');
   s->add_option("--excitation-output", sa->excitation_output,
                 "file of the exciting-force table (default: beside -o FILE.csv as FILE_excitation.csv)");
+  s->add_option("--cross-flow-m-s", sa->cross_flow,
+                "steady cross-flow W (m/s): the water's velocity past the section along +y (port); all nine mode pairs")
+      ->capture_default_str();
   s->add_option("-o,--output", sa->output, "CSV file (default: standard output)");
   s->callback([sa, &exit_code] { exit_code = run_section(*sa); });
 }

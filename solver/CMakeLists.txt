@@ -8,6 +8,8 @@ add_library(solver STATIC
   section/green2d.cpp
   section/green_function.cpp
   section/section_bem.cpp
+  section/cross_flow_section.cpp
+  section/uniform_stream_green.cpp
   section/section_panels.cpp
   section/section_properties.cpp
   section/kernel_isa.cpp

@@ -36,6 +36,8 @@ driftstrip_test(solver_tests
   solver/section/green2d_test.cpp
   solver/section/green_function_test.cpp
   solver/section/section_bem_test.cpp
+  solver/section/cross_flow_section_test.cpp
+  solver/section/uniform_stream_green_test.cpp
   solver/section/section_panels_test.cpp
   solver/strip/strip_test.cpp
   solver/strip/mean_wave_forces_test.cpp

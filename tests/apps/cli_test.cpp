@@ -758,6 +758,33 @@ std::vector<std::string> csv_cells(const std::string& line) {
   return cells;
 }
 
+TEST(Cli, SectionInACrossFlow) {
+  // all nine pairs; the sway-heave coupling the stream makes on a symmetric section changes sign with the stream
+  // (mirror symmetry, tests/solver/section/cross_flow_section_test.cpp)
+  auto coupling = [](const std::string& out) {
+    for (std::stringstream ss(out); !ss.eof();) {
+      std::string line;
+      std::getline(ss, line);
+      const auto c = csv_cells(line);
+      if (c.size() == 5 && c[1] == "sway" && c[2] == "heave") return std::stod(c[3]);
+    }
+    ADD_FAILURE() << out;
+    return 0.0;
+  };
+  const RunResult f = run("section --semicircle 1 --omega 2 --cross-flow-m-s 0.3");
+  ASSERT_EQ(f.status, 0) << f.out;
+  const RunResult b = run("section --semicircle 1 --omega 2 --cross-flow-m-s -0.3");
+  ASSERT_EQ(b.status, 0) << b.out;
+  EXPECT_GT(std::abs(coupling(f.out)), 10.0);
+  EXPECT_NEAR(coupling(f.out), -coupling(b.out), 1e-6 * std::abs(coupling(f.out)));
+  EXPECT_NEAR(coupling(run("section --semicircle 1 --omega 2").out), 0.0, 1e-6);
+  // tau = omega W / g = 1/4 exactly: the critical frequency, a clear input error
+  const RunResult c = run("section --semicircle 1 --omega 2 --cross-flow-m-s 1.22625");
+  EXPECT_EQ(c.status, 2) << c.out;
+  EXPECT_NE(c.out.find("critical"), std::string::npos) << c.out;
+  EXPECT_EQ(run("section --semicircle 1 --omega 2 --cross-flow-m-s 0.3 --excitation-heading 90").status, 2);
+}
+
 /// `driftstrip equilibrium` on write_case(name, from, to) with `tables` added after the wave lengths, into a fresh
 /// folder under TempDir. @return the run and the output folder
 std::pair<RunResult, std::string> run_equilibrium_case(const std::string& name, const std::string& from, const std::string& to,

@@ -1,0 +1,59 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+/// @file cross_flow_section.h
+/// The radiation problem of a ship section in a steady uniform cross-flow W (the section problem of the tau strip
+/// method, docs/theory.md section 11), beside the still-water problem of section_bem.h. Neumann-Kelvin
+/// linearisation about the uniform stream (the steady disturbance of the hull is left out: valid while
+/// W^2 / (g B) and the section's blockage of the stream are small):
+///   free surface   (-i omega + W d/dy)^2 phi + g phi_z = 0            (internal e^{-i omega t})
+///   body           d(phi_j)/dn = n_j + i m_j / omega per unit velocity, m = (0, 0, W n_z)
+///                  (Ogilvie & Tuck 1969 m-terms of a uniform stream: m_4 = -(n . grad)(x cross W)_x)
+///   pressure       p = -rho (-i omega + W d/dy) phi
+/// solved by Green's second identity with the uniform-stream source (uniform_stream_green.h). The free-surface
+/// integral of that identity does not vanish as in still water: it leaves, at each waterline end, the terms
+///   (1/g) [-2 i omega W phi G + W^2 (G phi_xi - phi G_xi)]
+/// (the 2D counterpart of the waterline integral of the Neumann-Kelvin problem, Brard 1972), taken with phi and
+/// phi_xi of the flow continued smoothly to the corner (linear extrapolation of the panel values along the
+/// contour, the body condition for the normal part). Irregular frequencies are removed with interior waterline
+/// points as in section_bem.h (c = 0 rows, least squares). No mirror symmetry is used: the stream breaks it.
+#include "solver/section/section_bem.h"
+#include "solver/section/uniform_stream_green.h"
+
+#include <Eigen/Core>
+
+#include <complex>
+#include <vector>
+
+namespace driftstrip {
+
+/// Radiation of one section in a cross-flow at one frequency (all nine mode pairs: the stream couples sway, heave
+/// and roll even on a symmetric section).
+struct CrossFlowRadiation {
+  double omega_rad_s = 0.0;     ///< frequency in the section's frame (the encounter frequency in strip theory)
+  double cross_flow_m_s = 0.0;  ///< W, the water's velocity past the section along +y
+  double tau = 0.0;             ///< omega W / g
+  std::vector<Panel> panels;
+  /// phi_j at the panel midpoints per unit velocity amplitude, API convention Re(phi e^{+i omega t}).
+  Eigen::Matrix<std::complex<double>, Eigen::Dynamic, 3> potential;
+  /// a_kj, b_kj per unit length from the pressure with its convective term: T_kj = -int (phi_j + (i W / omega)
+  /// d(phi_j)/dy) n_k ds (internal convention), a = rho Re T, b = rho omega Im T.
+  Eigen::Matrix3d added_mass, damping;
+  std::vector<StreamWave> waves;  ///< the waves the section radiates (their wave numbers and sides)
+  /// Per wave n (row, as `waves`) and mode j (column): the far-field potential phi -> C e^{k z} e^{-i side k y} of that wave
+  /// per unit velocity amplitude (API convention; side the half of the spectrum, StreamWaveTerm::side),
+  /// from Green's identity with the source's wave term.
+  Eigen::Matrix<std::complex<double>, Eigen::Dynamic, 3> wave_potential;
+  /// Per waterline end (row: starboard then port end of each piece that pierces the surface) and mode: phi and
+  /// d(phi)/dy at the corner as the waterline terms take them (API convention); y of each end in corner_y.
+  Eigen::Matrix<std::complex<double>, Eigen::Dynamic, 3> corner_potential, corner_slope;
+  std::vector<double> corner_y;
+};
+
+/// @param[in] g section geometry (validated) @param[in] omega_rad_s frequency, > 0
+/// @param[in] cross_flow_m_s W (m/s), the stream along +y; 0 gives the still-water problem
+/// @param[in] opt fluid, roll axis, irregular-frequency removal (green_function and use_symmetry are not used)
+/// @return the coefficients @throws std::invalid_argument for bad geometry, omega, or tau at 1/4
+CrossFlowRadiation solve_cross_flow_radiation(const SectionGeometry& g, double omega_rad_s, double cross_flow_m_s,
+                                              const BemOptions& opt);
+
+}  // namespace driftstrip

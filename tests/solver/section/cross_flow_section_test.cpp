@@ -1,0 +1,162 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Tests of solver/section/cross_flow_section: the still-water limit against section_bem, the mirror symmetry
+// A_jk(-W) = s_j s_k A_jk(W) with s = (-1, +1, -1), the couplings first order in tau allows, and the action identity
+// of Green's theorem (the body's term against the radiated waves' flux) that checks the source, the panel system and
+// the far field together.
+#include "solver/section/cross_flow_section.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+namespace driftstrip {
+namespace {
+
+using cd = std::complex<double>;
+using Eigen::Vector2d;
+constexpr double kPi = 3.14159265358979323846;
+
+SectionGeometry semicircle(double R, int n) {
+  SectionContour c;
+  for (int i = 0; i <= n; ++i) {
+    const double th = kPi + kPi * i / n;
+    c.points.emplace_back(R * std::cos(th), (i == 0 || i == n) ? 0.0 : R * std::sin(th));
+  }
+  return {{c}};
+}
+
+/// A ship-like section: half beam b, draught T, bilge radius r, n panels per straight part and per bilge; optionally
+/// tilted (asymmetric) by moving the port waterline point out by `flare`.
+SectionGeometry ship_section(double b, double T, double r, int n, double flare = 0.0) {
+  // starboard half from the waterline down the side, round the bilge, along the bottom to the keel
+  std::vector<Vector2d> half;
+  for (int i = 0; i < n; ++i) half.emplace_back(-b, -(T - r) * i / n);
+  for (int i = 0; i < n; ++i) {
+    const double th = 0.5 * kPi * i / n;
+    half.emplace_back(-(b - r + r * std::cos(th)), -(T - r) - r * std::sin(th));
+  }
+  for (int i = 0; i < n; ++i) half.emplace_back(-(b - r) * (1.0 - double(i) / n), -T);
+  SectionContour c;
+  c.points = half;
+  c.points.emplace_back(0.0, -T);
+  for (auto it = half.rbegin(); it != half.rend(); ++it) c.points.emplace_back(-it->x(), it->y());
+  c.points.back().x() += flare;
+  return {{c}};
+}
+
+/// A circle of radius R submerged to depth d of its centre, n panels (a closed piece).
+SectionGeometry submerged_circle(double R, double d, int n) {
+  SectionContour c;
+  c.submerged = true;
+  for (int i = 0; i < n; ++i) {
+    const double th = -0.5 * kPi + 2.0 * kPi * i / n;
+    c.points.emplace_back(R * std::cos(th), -d + R * std::sin(th));
+  }
+  return {{c}};
+}
+
+double max_abs(const Eigen::Matrix3d& m) { return m.cwiseAbs().maxCoeff(); }
+
+TEST(CrossFlowSection, StillWaterIsTheDeepWaterProblem) {
+  BemOptions o;
+  o.roll_axis_m = Vector2d(0.0, -1.0);
+  for (const SectionGeometry& g : {semicircle(1.0, 40), ship_section(1.2, 1.0, 0.3, 8, 0.3)})
+    for (double omega : {0.8, 2.0, 3.5}) {
+      const CrossFlowRadiation c = solve_cross_flow_radiation(g, omega, 0.0, o);
+      const RadiationSolution s = solve_radiation(g, omega, o);
+      EXPECT_LT(max_abs(c.added_mass - s.added_mass), 1e-9 * max_abs(s.added_mass)) << "omega " << omega;
+      EXPECT_LT(max_abs(c.damping - s.damping), 1e-9 * max_abs(s.damping)) << "omega " << omega;
+    }
+}
+
+TEST(CrossFlowSection, MirrorSymmetryReversesTheStream) {
+  // a port/starboard symmetric section in -W is the mirror image of the one in W: A_jk(-W) = s_j s_k A_jk(W)
+  BemOptions o;
+  o.roll_axis_m = Vector2d(0.0, -0.4);
+  const SectionGeometry g = ship_section(1.2, 1.0, 0.3, 8);
+  const Eigen::Vector3d s(-1.0, 1.0, -1.0);
+  const Eigen::Matrix3d sign = s * s.transpose();
+  for (double W : {0.4, 1.5})
+    for (double omega : {1.0, 2.6}) {
+      const CrossFlowRadiation f = solve_cross_flow_radiation(g, omega, W, o), r = solve_cross_flow_radiation(g, omega, -W, o);
+      EXPECT_LT(max_abs(r.added_mass - sign.cwiseProduct(f.added_mass)), 1e-9 * max_abs(f.added_mass)) << "W " << W;
+      EXPECT_LT(max_abs(r.damping - sign.cwiseProduct(f.damping)), 1e-9 * max_abs(f.damping)) << "W " << W;
+      // and the stream does couple the modes a symmetric section keeps apart in still water
+      EXPECT_GT(std::abs(f.added_mass(0, 1)), 1e-3 * max_abs(f.added_mass)) << "sway-heave coupling";
+    }
+}
+
+TEST(CrossFlowSection, OddCouplingsGrowLinearlyWithTheStream) {
+  // symmetric section: the odd-even pairs (sway-heave, heave-roll) are zero in still water and odd in W (the mirror
+  // test); over tau = 0.01..0.02 they double with W to 3 % (measured 2.00-2.06 at 32 panels per part), i.e. they
+  // start linearly. The even pairs move by less than W^2 would give at the smallest W (the short waves 2 pi W^2 / g
+  // make the limit W -> 0 non-analytic), so only their continuity is asserted.
+  BemOptions o;
+  o.roll_axis_m = Vector2d(0.0, -0.4);
+  const SectionGeometry g = ship_section(1.2, 1.0, 0.3, 32);
+  const double omega = 2.0;
+  const CrossFlowRadiation z = solve_cross_flow_radiation(g, omega, 0.0, o);
+  const CrossFlowRadiation a = solve_cross_flow_radiation(g, omega, 0.05, o), b = solve_cross_flow_radiation(g, omega, 0.1, o);
+  for (auto [i, j] : {std::pair{0, 1}, {1, 0}, {1, 2}, {2, 1}}) {
+    EXPECT_LT(std::abs(z.added_mass(i, j)), 1e-9 * max_abs(z.added_mass));
+    EXPECT_NEAR(b.added_mass(i, j) / a.added_mass(i, j), 2.0, 0.08) << i << j;
+    EXPECT_NEAR(b.damping(i, j) / a.damping(i, j), 2.0, 0.08) << i << j;
+  }
+  EXPECT_LT(max_abs(a.added_mass.diagonal().asDiagonal().toDenseMatrix() - z.added_mass.diagonal().asDiagonal().toDenseMatrix()),
+            2e-3 * max_abs(z.added_mass));
+}
+
+/// Green's theorem for phi and its conjugate (internal convention): int_S (phi* V_n - phi V_n*) ds equals the flux of
+/// the radiated waves, i sum towards |C|^2 (side + 2 W sigma / g), plus the waterline terms -J(y_s)/g + J(y_p)/g,
+/// J = -2 i omega W |phi|^2 + W^2 (phi* phi_y - phi phi_y*). Returns |lhs - rhs| / |lhs|.
+double action_identity_residual(const CrossFlowRadiation& r, int mode, const BemOptions& o) {
+  const double omega = r.omega_rad_s, W = r.cross_flow_m_s, g = o.g_m_s2;
+  cd lhs = 0.0;
+  for (std::size_t p = 0; p < r.panels.size(); ++p) {
+    const Panel& pn = r.panels[p];
+    const double vn = mode == 0 ? pn.normal.x() : pn.normal.y();
+    const cd phi = std::conj(r.potential(static_cast<Eigen::Index>(p), mode));  // internal
+    lhs += (std::conj(phi) * vn - phi * vn) * pn.length;
+  }
+  cd rhs = 0.0;
+  for (std::size_t n = 0; n < r.waves.size(); ++n) {
+    const StreamWave& w = r.waves[n];
+    const double sigma = omega - W * w.side * w.k_1_m;
+    rhs += cd(0.0, w.towards * std::norm(r.wave_potential(static_cast<Eigen::Index>(n), mode)) * (w.side + 2.0 * W * sigma / g));
+  }
+  for (Eigen::Index c = 0; c < r.corner_potential.rows(); ++c) {
+    const cd phi = std::conj(r.corner_potential(c, mode)), dphi = std::conj(r.corner_slope(c, mode));
+    const cd J = -2.0 * cd(0.0, omega * W) * std::norm(phi) + W * W * (std::conj(phi) * dphi - phi * std::conj(dphi));
+    rhs += (c % 2 == 0 ? -1.0 : 1.0) * J / g;
+  }
+  return std::abs(lhs - rhs) / std::abs(lhs);
+}
+
+TEST(CrossFlowSection, ActionIdentityOfTheSubmergedCircle) {
+  // no waterline: the identity checks the source's far field and the panel solution on their own; tau = 0.06 (four
+  // waves) and tau = 0.47 (no upstream wave)
+  BemOptions o;
+  const SectionGeometry g = submerged_circle(1.0, 2.0, 240);
+  for (double W : {0.3, -0.3, 2.3}) {
+    const CrossFlowRadiation r = solve_cross_flow_radiation(g, 2.0, W, o);
+    EXPECT_EQ(r.waves.size(), std::abs(r.tau) < 0.25 ? 4u : 2u);
+    for (int mode : {0, 1}) EXPECT_LT(action_identity_residual(r, mode, o), 1e-4) << "W " << W << " mode " << mode;
+  }
+}
+
+TEST(CrossFlowSection, ActionIdentityWithTheWaterlineTerms) {
+  // surface-piercing: the identity holds with the waterline terms of the corners' continued values, and converges with
+  // the panels (measured 3.3e-4 / 3.3e-3 at 60 panels, 1.9e-5 / 3.0e-4 at 240, tau 0.06 / 0.245)
+  BemOptions o;
+  for (double W : {0.3, 1.2})
+    for (int mode : {0, 1}) {
+      const double coarse = action_identity_residual(solve_cross_flow_radiation(semicircle(1.0, 60), 2.0, W, o), mode, o);
+      const double fine = action_identity_residual(solve_cross_flow_radiation(semicircle(1.0, 240), 2.0, W, o), mode, o);
+      EXPECT_LT(fine, 5e-4) << "W " << W << " mode " << mode;
+      EXPECT_LT(fine, 0.2 * coarse) << "W " << W << " mode " << mode;
+    }
+}
+
+}  // namespace
+}  // namespace driftstrip
