@@ -116,9 +116,9 @@ std::vector<Corner> waterline_corners(const std::vector<Panel>& panels, const st
 cd exp_panel_integral(const Panel& p, double a, int side) {
   const cd b0(a * p.start.y(), -side * a * p.start.x()), b1(a * p.end.y(), -side * a * p.end.x());
   const cd d = b1 - b0;
-  const cd e0 = std::exp(b0);
-  if (std::abs(d) < 1e-8) return e0 * p.length * (1.0 + 0.5 * d);
-  return e0 * (std::exp(d) - 1.0) / d * p.length;
+  // both ends' exponentials are bounded (zeta <= 0); e^{b0} (e^d - 1) / d would overflow times underflow for a short wave
+  if (std::abs(d) < 1e-8) return std::exp(b0) * p.length * (1.0 + 0.5 * d);
+  return (std::exp(b1) - std::exp(b0)) / d * p.length;
 }
 
 inline double roll_normal_at(const Vector2d& q, const Vector2d& n, const Vector2d& axis) {
@@ -141,7 +141,10 @@ CrossFlowRadiation solve_cross_flow_radiation(const SectionGeometry& g, double o
   build_panels(g, panels, pieces);
   const int N = static_cast<int>(panels.size());
 
-  // interior waterline points (section_bem.h's rule and count)
+  // interior waterline points (section_bem.h's rule and count). In a stream they sit a little below z = 0 (2 % of the
+  // waterline beam), still inside the body: on z = 0 the short wave 2 pi W^2 / g does not decay, and the lid rows took
+  // O(1) terms of it that cancel only to the panels' accuracy (a_12 changed sign at W = 1e-6 m/s on a semicircle); a
+  // point anywhere inside the body gives the same identity 0 = ... In still water they stay on z = 0 as in section_bem.
   std::vector<Vector2d> lid;
   const double K = omega * omega / grav;
   for (std::size_t pc = 0; pc < pieces.size(); ++pc) {
@@ -150,7 +153,8 @@ CrossFlowRadiation solve_cross_flow_radiation(const SectionGeometry& g, double o
     const double ye = std::max(panels[pieces[pc].first].start.x(), panels[pieces[pc].first + pieces[pc].count - 1].end.x());
     int M = opt.interior_points;
     if (M < 0) M = std::clamp(static_cast<int>(std::lround(4.0 * K * (ye - ys) / kPi)), 4, 20);
-    for (int i = 0; i < M; ++i) lid.emplace_back(ys + (i + 0.5) * (ye - ys) / M, 0.0);
+    const double z_lid = -0.02 * (ye - ys);
+    for (int i = 0; i < M; ++i) lid.emplace_back(ys + (i + 0.5) * (ye - ys) / M, z_lid);
   }
   const int M = static_cast<int>(lid.size());
 

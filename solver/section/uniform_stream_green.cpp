@@ -23,11 +23,13 @@ inline cd half_argument(const Eigen::Vector2d& p, const Eigen::Vector2d& q, int 
 /// The roots of g k - (omega - W k)^2 on the half whose stream is W (the k > 0 half; the k < 0 half is the same
 /// with -W), with their partial-fraction weights: g / (g k - (omega - W k)^2) = sum_j w_j / (k - a_j).
 void add_half(double omega, double W, double g, int side, std::vector<StreamWaveTerm>& out) {
-  if (W == 0.0) {  // the deep-water source: one pole at K = omega^2 / g, passed below (d k / d omega > 0)
+  const double tau = omega * W / g, disc = 1.0 + 4.0 * tau, scale = g / (2.0 * W * W);
+  if (W == 0.0 || !std::isfinite(scale) || !std::isfinite(omega * omega / (W * W))) {
+    // the deep-water source (also for a stream so small that g / W^2 overflows: its short wave is then far below any
+    // length of the problem): one pole at K = omega^2 / g, passed below (d k / d omega > 0)
     out.push_back({cd(omega * omega / g), cd(1.0), side, +1});
     return;
   }
-  const double tau = omega * W / g, disc = 1.0 + 4.0 * tau, scale = g / (2.0 * W * W);
   if (disc > 0.0) {
     const double q = std::sqrt(disc);
     const double k2 = scale * (1.0 + 2.0 * tau + q);
@@ -89,7 +91,10 @@ cd stream_ray_integral(cd a, int pole, cd Z) {
   cd r = exp_e1(t0);
   if (Z.imag() != 0.0) {
     const double ks = (a * Z).imag() / Z.imag();
-    if (ks > 0.0 && ((ks - a) * Z).real() < 0.0) r += (Z.imag() < 0.0 ? 1.0 : -1.0) * 2.0 * kPi * kI * std::exp(t0);
+    // ks == 0 with Im Z < 0: the ray starts on the cut and leaves it downwards, so it needs the lower side that exp_e1
+    // (upper side on the cut) does not give
+    const bool crosses = (ks > 0.0 || (ks == 0.0 && Z.imag() < 0.0)) && ((ks - a) * Z).real() < 0.0;
+    if (crosses) r += (Z.imag() < 0.0 ? 1.0 : -1.0) * 2.0 * kPi * kI * std::exp(t0);
   }
   return r;
 }
@@ -99,8 +104,9 @@ UniformStreamGreen::UniformStreamGreen(double omega, double W, double g) : omega
     throw std::invalid_argument("uniform-stream source: omega and g must be finite and > 0, W finite");
   if (std::abs(std::abs(tau_) - 0.25) < 1e-6)
     throw std::invalid_argument("uniform-stream source: tau = omega W / g = " + std::to_string(tau_) +
-                                " is at the critical 1/4, where the upstream waves stand still on the section and its "
-                                "2D response is unbounded; move omega or the cross-flow");
+                                " is at the critical 1/4, where the two upstream roots merge (their group velocity relative "
+                                "to the section is zero) and the source's partial fractions are singular; move omega or "
+                                "the cross-flow by a little");
   add_half(omega, W, g, +1, terms_);
   add_half(omega, -W, g, -1, terms_);
 }

@@ -49,8 +49,10 @@ class UniformStreamGreen {
  public:
   /// @param[in] omega_rad_s frequency in the section's frame (> 0) @param[in] stream_m_s W, along +y
   /// @param[in] g_m_s2 gravity
-  /// @throws std::invalid_argument within 1e-6 of the critical 1 + 4 tau = 0 or 1 - 4 tau = 0 (tau = 1/4: the
-  ///         upstream waves' group velocity equals the stream and the 2D response is unbounded)
+  /// @throws std::invalid_argument within 1e-6 of the critical 1 + 4 tau = 0 or 1 - 4 tau = 0 (|tau| = 1/4: the two
+  ///         upstream roots merge, their group velocity relative to the section is zero, and G itself grows like
+  ///         (1 - 4|tau|)^(-1/2); the section's coefficients stay finite through it, but the partial fractions are
+  ///         ill-conditioned there)
   UniformStreamGreen(double omega_rad_s, double stream_m_s, double g_m_s2);
 
   /// Value and source-point gradient at (p, q), q != p, q' != p.

@@ -59,8 +59,10 @@ SectionGeometry submerged_circle(double R, double d, int n) {
 double max_abs(const Eigen::Matrix3d& m) { return m.cwiseAbs().maxCoeff(); }
 
 TEST(CrossFlowSection, StillWaterIsTheDeepWaterProblem) {
+  // without the interior points the same panel system as section_bem's, with another Green function code: to 1e-9
   BemOptions o;
   o.roll_axis_m = Vector2d(0.0, -1.0);
+  o.remove_irregular_frequencies = false;
   for (const SectionGeometry& g : {semicircle(1.0, 40), ship_section(1.2, 1.0, 0.3, 8, 0.3)})
     for (double omega : {0.8, 2.0, 3.5}) {
       const CrossFlowRadiation c = solve_cross_flow_radiation(g, omega, 0.0, o);
@@ -68,6 +70,17 @@ TEST(CrossFlowSection, StillWaterIsTheDeepWaterProblem) {
       EXPECT_LT(max_abs(c.added_mass - s.added_mass), 1e-9 * max_abs(s.added_mass)) << "omega " << omega;
       EXPECT_LT(max_abs(c.damping - s.damping), 1e-9 * max_abs(s.damping)) << "omega " << omega;
     }
+  // with them: section_bem's on z = 0, these 2 % of the beam below (cross_flow_section.cpp); away from an irregular
+  // frequency the least-squares solutions differ by the panels' accuracy (measured 1.4e-4 / 1.5e-4 / 3.2e-4 in a and
+  // 1.4e-5 / 1.8e-4 / 1.2e-3 in b at these three frequencies, 48 panels)
+  o.remove_irregular_frequencies = true;
+  for (double omega : {0.8, 2.0, 3.5}) {
+    const SectionGeometry g = ship_section(1.2, 1.0, 0.3, 8, 0.3);
+    const CrossFlowRadiation c = solve_cross_flow_radiation(g, omega, 0.0, o);
+    const RadiationSolution s = solve_radiation(g, omega, o);
+    EXPECT_LT(max_abs(c.added_mass - s.added_mass), 2e-3 * max_abs(s.added_mass)) << "omega " << omega;
+    EXPECT_LT(max_abs(c.damping - s.damping), 2e-3 * max_abs(s.damping)) << "omega " << omega;
+  }
 }
 
 TEST(CrossFlowSection, MirrorSymmetryReversesTheStream) {
@@ -87,24 +100,28 @@ TEST(CrossFlowSection, MirrorSymmetryReversesTheStream) {
     }
 }
 
-TEST(CrossFlowSection, OddCouplingsGrowLinearlyWithTheStream) {
+TEST(CrossFlowSection, SmallStreamExpandsInTau) {
   // symmetric section: the odd-even pairs (sway-heave, heave-roll) are zero in still water and odd in W (the mirror
-  // test); over tau = 0.01..0.02 they double with W to 3 % (measured 2.00-2.06 at 32 panels per part), i.e. they
-  // start linearly. The even pairs move by less than W^2 would give at the smallest W (the short waves 2 pi W^2 / g
-  // make the limit W -> 0 non-analytic), so only their continuity is asserted.
+  // test), so they start linearly; the even pairs are even in W and move by O(W^2). Checked by doubling W at
+  // tau = 2e-4 and 4e-4, and the limit W -> 0 is the still-water problem.
   BemOptions o;
   o.roll_axis_m = Vector2d(0.0, -0.4);
-  const SectionGeometry g = ship_section(1.2, 1.0, 0.3, 32);
-  const double omega = 2.0;
-  const CrossFlowRadiation z = solve_cross_flow_radiation(g, omega, 0.0, o);
-  const CrossFlowRadiation a = solve_cross_flow_radiation(g, omega, 0.05, o), b = solve_cross_flow_radiation(g, omega, 0.1, o);
-  for (auto [i, j] : {std::pair{0, 1}, {1, 0}, {1, 2}, {2, 1}}) {
-    EXPECT_LT(std::abs(z.added_mass(i, j)), 1e-9 * max_abs(z.added_mass));
-    EXPECT_NEAR(b.added_mass(i, j) / a.added_mass(i, j), 2.0, 0.08) << i << j;
-    EXPECT_NEAR(b.damping(i, j) / a.damping(i, j), 2.0, 0.08) << i << j;
+  for (int n : {8, 32}) {
+    const SectionGeometry g = ship_section(1.2, 1.0, 0.3, n);
+    const double omega = 2.0;
+    const CrossFlowRadiation z = solve_cross_flow_radiation(g, omega, 0.0, o);
+    const CrossFlowRadiation a = solve_cross_flow_radiation(g, omega, 1e-3, o), b = solve_cross_flow_radiation(g, omega, 2e-3, o);
+    for (auto [i, j] : {std::pair{0, 1}, {1, 0}, {1, 2}, {2, 1}}) {
+      EXPECT_LT(std::abs(z.added_mass(i, j)), 1e-9 * max_abs(z.added_mass));
+      EXPECT_NEAR(b.added_mass(i, j) / a.added_mass(i, j), 2.0, 0.02) << i << j << " panels/part " << n;
+      EXPECT_NEAR(b.damping(i, j) / a.damping(i, j), 2.0, 0.02) << i << j << " panels/part " << n;
+    }
+    for (auto [i, j] : {std::pair{0, 0}, {1, 1}, {2, 2}, {0, 2}}) {
+      const double da = a.added_mass(i, j) - z.added_mass(i, j), db = b.added_mass(i, j) - z.added_mass(i, j);
+      EXPECT_NEAR(db / da, 4.0, 0.08) << i << j << " panels/part " << n;
+      EXPECT_LT(std::abs(da), 1e-5 * max_abs(z.added_mass)) << i << j;
+    }
   }
-  EXPECT_LT(max_abs(a.added_mass.diagonal().asDiagonal().toDenseMatrix() - z.added_mass.diagonal().asDiagonal().toDenseMatrix()),
-            2e-3 * max_abs(z.added_mass));
 }
 
 /// Green's theorem for phi and its conjugate (internal convention): int_S (phi* V_n - phi V_n*) ds equals the flux of
@@ -147,7 +164,8 @@ TEST(CrossFlowSection, ActionIdentityOfTheSubmergedCircle) {
 
 TEST(CrossFlowSection, ActionIdentityWithTheWaterlineTerms) {
   // surface-piercing: the identity holds with the waterline terms of the corners' continued values, and converges with
-  // the panels (measured 3.3e-4 / 3.3e-3 at 60 panels, 1.9e-5 / 3.0e-4 at 240, tau 0.06 / 0.245)
+  // the panels (measured, sway / heave: 1.3e-4 / 2.6e-5 and 5.4e-4 / 5.1e-3 at 60 panels, 3.1e-6 / 7.2e-7 and
+  // 2.7e-5 / 3.9e-4 at 240, tau 0.06 and 0.245)
   BemOptions o;
   for (double W : {0.3, 1.2})
     for (int mode : {0, 1}) {

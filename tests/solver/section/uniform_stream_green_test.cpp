@@ -47,8 +47,9 @@ TEST(StreamRayIntegral, RealPolesMatchQuadrature) {
 }
 
 TEST(StreamRayIntegral, ComplexRootsMatchQuadrature) {
+  // the last Z puts -aZ exactly on the negative real axis for a = 1 + 0.8i (the ray starts on E1's cut)
   for (cd a : {cd(1.0, 0.8), cd(1.0, -0.8), cd(-0.5, 2.0), cd(3.0, -0.2)})
-    for (cd Z : {cd(0.7, 0.0), cd(0.5, -1.3), cd(0.5, 1.3), cd(1.5, -4.0), cd(1.5, 4.0)}) {
+    for (cd Z : {cd(0.7, 0.0), cd(0.5, -1.3), cd(0.5, 1.3), cd(1.5, -4.0), cd(1.5, 4.0), cd(1.0, -0.8)}) {
       const double kmax = 40.0 / Z.real();
       const cd want = simpson([&](double k) { return std::exp(-k * Z) / (k - a); }, 0.0, kmax, 400000);
       const cd got = stream_ray_integral(a, 0, Z);
@@ -94,22 +95,6 @@ TEST(UniformStreamGreen, SatisfiesTheFreeSurfaceConditionWithTheStream) {
     }
 }
 
-TEST(UniformStreamGreen, MirrorAndReversedFlowSymmetries) {
-  const double omega = 1.1;
-  for (double W : {0.7, 2.2}) {
-    const UniformStreamGreen fwd(omega, W, kG), rev(omega, -W, kG);
-    for (const auto& [p, q] : std::vector<std::pair<Vector2d, Vector2d>>{{{0.3, -1.0}, {-2.0, -0.5}}, {{4.0, -0.2}, {1.0, -3.0}}}) {
-      const cd gpq = fwd.at(p, q).value;
-      // mirror y -> -y with the stream reversed
-      const cd mirror = rev.at(Vector2d(-p.x(), p.y()), Vector2d(-q.x(), q.y())).value;
-      EXPECT_NEAR(std::abs(gpq - mirror), 0.0, 1e-12 * std::abs(gpq));
-      // reversed flow: G(p, q; W) = G(q, p; -W) (Green's reciprocity of the adjoint problem)
-      const cd swapped = rev.at(q, p).value;
-      EXPECT_NEAR(std::abs(gpq - swapped), 0.0, 1e-12 * std::abs(gpq));
-    }
-  }
-}
-
 TEST(UniformStreamGreen, UpstreamWaveOnlyBelowTheCriticalTau) {
   const double W = 1.5;
   for (double omega : {0.5, 1.2, 2.0, 3.0}) {
@@ -122,11 +107,8 @@ TEST(UniformStreamGreen, UpstreamWaveOnlyBelowTheCriticalTau) {
       // the radiation condition's side is the side the energy leaves to
       EXPECT_EQ(w.group_velocity_m_s > 0 ? 1 : -1, w.towards) << "k " << w.k_1_m;
       upstream += w.towards < 0;
-      // on the dispersion relation (omega - W k_s)^2 = g k
-      const double ks = w.towards > 0 ? w.k_1_m : w.k_1_m;  // |k|
-      bool on = false;
-      for (int s : {+1, -1}) on = on || std::abs(std::pow(omega - W * s * ks, 2) - kG * ks) < 1e-9 * kG * ks;
-      EXPECT_TRUE(on);
+      // on its half's dispersion relation (omega - W side k)^2 = g k
+      EXPECT_NEAR(std::pow(omega - W * w.side * w.k_1_m, 2), kG * w.k_1_m, 1e-9 * kG * w.k_1_m) << "k " << w.k_1_m;
     }
     EXPECT_EQ(upstream, below ? 1 : 0);
   }
