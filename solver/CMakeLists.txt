@@ -26,6 +26,7 @@ add_library(solver STATIC
   waves/spectrum.cpp
   waves/response_statistics.cpp
   seakeeping/seakeeping.cpp
+  seakeeping/tau_strip.cpp
 )
 target_include_directories(solver PUBLIC ${PROJECT_SOURCE_DIR})
 

@@ -52,7 +52,7 @@ target_link_libraries(solver_tests PRIVATE solver geometry_io geometry_cgal)
 
 driftstrip_test(pipeline_tests solver/pipeline/seakeeping_case_test.cpp solver/pipeline/seaway_statistics_test.cpp
   solver/pipeline/wigley_validation_test.cpp solver/pipeline/operability_test.cpp
-  solver/pipeline/equilibrium_test.cpp)
+  solver/pipeline/equilibrium_test.cpp solver/seakeeping/tau_strip_test.cpp)
 target_link_libraries(pipeline_tests PRIVATE seakeeping_pipeline geometry_io)
 
 # The Python module (python/): pytest through ctest, with the module on PYTHONPATH.

@@ -246,6 +246,37 @@ std::optional<ConditionResult> SeakeepingSolver::solve_concurrently(double speed
   return r;
 }
 
+MotionResponse motions_with_roll_amplitude(const RollDampingModel* model, const RollAmplitudeRule& rule, double wave_amp,
+                                           double omega_e, const std::function<MotionResponse(double)>& motions_at,
+                                           const std::function<double(const MotionResponse&)>& roll_of, ConditionResult& r) {
+  MotionResponse resp;
+  const bool amplitude_dependent = model && model->depends_on_roll_amplitude();
+  if (amplitude_dependent && rule.roll_velocity_std_rad_s > 0) {
+    // stochastic linearisation in a sea state: the amplitude whose regular-wave linearisation equals it at omega_e
+    r.roll_amplitude_rad = kStochasticRollAmplitude * rule.roll_velocity_std_rad_s / omega_e;
+    resp = motions_at(r.roll_amplitude_rad);
+  } else if (amplitude_dependent && wave_amp > 0) {
+    // Equivalent linearisation in regular waves: phi_a = F(phi_a) with F(phi) = A |roll(B44(phi))|, which falls as
+    // the damping grows with phi (fixed_point.h).
+    const FixedPoint fp = solve_falling_fixed_point([&](double phi) { return roll_of(motions_at(phi)); }, rule.tolerance_rad,
+                                                    rule.max_iterations);
+    r.roll_converged = fp.converged;
+    const double phi = fp.x;
+    resp = motions_at(phi);
+    r.roll_amplitude_rad = phi;
+    if (!r.roll_converged) {
+      std::ostringstream o;
+      o << "the roll amplitude of the damping did not converge in " << rule.max_iterations << " motion solves (last "
+        << phi * 180 / M_PI << " deg)";
+      r.note = o.str();
+    }
+  } else {
+    resp = motions_at(amplitude_dependent ? rule.fixed_roll_amplitude_rad : 0.0);
+    r.roll_amplitude_rad = amplitude_dependent ? rule.fixed_roll_amplitude_rad : roll_of(resp);
+  }
+  return resp;
+}
+
 ConditionResult SeakeepingSolver::solve_on(double speed, double heading_deg, double omega,
                                            const std::function<const std::vector<RadiationSolution>*(double)>& sections_of) const {
   ConditionResult r;
@@ -310,35 +341,10 @@ ConditionResult SeakeepingSolver::solve_on(double speed, double heading_deg, dou
   };
   // regular waves of amplitude A: A itself, or steepness H / lambda times lambda / 2
   const RollAmplitudeRule& rule = p_.roll_amplitude;
-  const double wave_amp = rule.wave_amplitude_m > 0 ? rule.wave_amplitude_m
-                          : rule.wave_steepness > 0 ? rule.wave_steepness * M_PI / wave.wave_number_1_m
-                                                    : 0.0;
+  const double wave_amp = regular_wave_amplitude(rule, wave.wave_number_1_m);
   auto roll_of = [&](const MotionResponse& m) { return wave_amp * std::abs(travel_to_hull(m.xi, beta)(roll)); };
-  MotionResponse resp;
-  const bool amplitude_dependent = p_.roll_damping && p_.roll_damping->depends_on_roll_amplitude();
-  if (amplitude_dependent && rule.roll_velocity_std_rad_s > 0) {
-    // stochastic linearisation in a sea state: the amplitude whose regular-wave linearisation equals it at omega_e
-    r.roll_amplitude_rad = kStochasticRollAmplitude * rule.roll_velocity_std_rad_s / solved_wave.omega_e_rad_s;
-    resp = motions_at(r.roll_amplitude_rad);
-  } else if (amplitude_dependent && wave_amp > 0) {
-    // Equivalent linearisation in regular waves: phi_a = F(phi_a) with F(phi) = A |roll(B44(phi))|, which falls as
-    // the damping grows with phi (fixed_point.h).
-    const FixedPoint fp = solve_falling_fixed_point([&](double phi) { return roll_of(motions_at(phi)); }, rule.tolerance_rad,
-                                                    rule.max_iterations);
-    r.roll_converged = fp.converged;
-    const double phi = fp.x;
-    resp = motions_at(phi);
-    r.roll_amplitude_rad = phi;
-    if (!r.roll_converged) {
-      std::ostringstream o;
-      o << "the roll amplitude of the damping did not converge in " << rule.max_iterations << " motion solves (last "
-        << phi * 180 / M_PI << " deg)";
-      r.note = o.str();
-    }
-  } else {
-    resp = motions_at(amplitude_dependent ? rule.fixed_roll_amplitude_rad : 0.0);
-    r.roll_amplitude_rad = amplitude_dependent ? rule.fixed_roll_amplitude_rad : roll_of(resp);
-  }
+  const MotionResponse resp = motions_with_roll_amplitude(p_.roll_damping.get(), rule, wave_amp, solved_wave.omega_e_rad_s,
+                                                          motions_at, roll_of, r);
   // Mean lateral drift force in beam seas (docs/theory.md section 9): each section's own far field, reflected and
   // transmitted waves of its diffraction and of its motion (sway xi2 + x xi6, heave xi3 - x xi5, roll xi4 about the
   // origin), in the 2D momentum balance of Longuet-Higgins (1977), summed along the track.

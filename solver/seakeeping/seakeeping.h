@@ -173,6 +173,22 @@ class SeakeepingSolver {
   int threads_ = 1;  ///< the threads of later single-frequency sweeps (precompute's, or set_threads)
 };
 
+/// The amplitude of a regular wave of wave number k under the rule: its amplitude, or its steepness H / lambda times
+/// lambda / 2, or 0 (none given).
+inline double regular_wave_amplitude(const RollAmplitudeRule& rule, double k) {
+  return rule.wave_amplitude_m > 0 ? rule.wave_amplitude_m : rule.wave_steepness > 0 ? rule.wave_steepness * M_PI / k : 0.0;
+}
+
+/// The motions of one wave with an amplitude-dependent roll damping evaluated where the rule says (docs/theory.md
+/// section 8): at the stochastic linearisation's amplitude in a sea state, at the regular wave's own roll amplitude (the
+/// fixed point of phi = A |roll(phi)|), or at the fixed amplitude; a model that does not depend on it once. Sets
+/// r.roll_amplitude_rad, roll_converged and a note when the fixed point does not converge.
+/// @param[in] model the roll damping (may be null) @param[in] rule @param[in] wave_amp the regular wave's amplitude (0: none)
+/// @param[in] omega_e |encounter frequency| @param[in] motions_at the motions with the model at a roll amplitude
+/// @param[in] roll_of the ship's own roll amplitude of a response @param[in,out] r the result
+MotionResponse motions_with_roll_amplitude(const RollDampingModel* model, const RollAmplitudeRule& rule, double wave_amp,
+                                           double omega_e, const std::function<MotionResponse(double)>& motions_at,
+                                           const std::function<double(const MotionResponse&)>& roll_of, ConditionResult& r);
 /// Smallest |encounter frequency| solved; below it the wave is skipped with a note (following seas at
 /// the speed where the wave keeps pace with the ship: the response is quasi-static and strip theory's
 /// U/(i omega_e) terms diverge). Waves with omega_e < -kMinEncounterFrequency are solved (encounter_reversed).

@@ -112,9 +112,9 @@ std::vector<Corner> waterline_corners(const std::vector<Panel>& panels, const st
   return out;
 }
 
-/// int over a straight panel of e^{a zeta - i s a xi} (exact: the exponent is linear along the panel).
-cd exp_panel_integral(const Panel& p, double a, int side) {
-  const cd b0(a * p.start.y(), -side * a * p.start.x()), b1(a * p.end.y(), -side * a * p.end.x());
+/// int over a straight panel of e^{a zeta - i t a xi} (exact: the exponent is linear along the panel).
+cd exp_panel_integral(const Panel& p, double a, double t) {
+  const cd b0(a * p.start.y(), -t * a * p.start.x()), b1(a * p.end.y(), -t * a * p.end.x());
   const cd d = b1 - b0;
   // both ends' exponentials are bounded (zeta <= 0); e^{b0} (e^d - 1) / d would overflow times underflow for a short wave
   if (std::abs(d) < 1e-8) return std::exp(b0) * p.length * (1.0 + 0.5 * d);
@@ -127,7 +127,8 @@ inline double roll_normal_at(const Vector2d& q, const Vector2d& n, const Vector2
 
 }  // namespace
 
-CrossFlowRadiation solve_cross_flow_radiation(const SectionGeometry& g, double omega, double W, const BemOptions& opt) {
+CrossFlowRadiation solve_cross_flow_radiation(const SectionGeometry& g, double omega, double W, const BemOptions& opt,
+                                              const std::vector<CrossFlowIncidentWave>& incident) {
   validate_section(g);
   if (!std::isfinite(omega) || omega <= 0.0)
     throw std::invalid_argument("cross-flow section: omega must be finite and > 0, got " + std::to_string(omega));
@@ -158,8 +159,14 @@ CrossFlowRadiation solve_cross_flow_radiation(const SectionGeometry& g, double o
   }
   const int M = static_cast<int>(lid.size());
 
-  // normal velocities per unit velocity: n_j + i m_j / omega, m_roll = W n_z
-  Eigen::MatrixXcd Vn(N, 3);
+  for (const CrossFlowIncidentWave& w : incident)
+    if (!(w.wave_number_1_m > 0) || !(w.omega_rad_s != 0) || !std::isfinite(w.sin_heading) || std::abs(w.sin_heading) > 1.0)
+      throw std::invalid_argument("cross-flow section: an incident wave needs k > 0, omega != 0 and |sin chi| <= 1");
+  const int nw_in = static_cast<int>(incident.size()), nc = 3 + nw_in;
+  // normal velocities: radiation per unit velocity n_j + i m_j / omega, m_roll = W n_z; diffraction -d(phi_0)/dn of the
+  // incident wave phi_0 = -i (g / omega_0) e^{k z + i k y sin chi} (internal; API (i g / omega_0) e^{k z - i k y sin chi},
+  // strip.cpp), averaged exactly over each panel
+  Eigen::MatrixXcd Vn(N, nc);
   Eigen::MatrixXd nk(N, 3);
   for (int j = 0; j < N; ++j) {
     const Panel& p = panels[j];
@@ -168,6 +175,12 @@ CrossFlowRadiation solve_cross_flow_radiation(const SectionGeometry& g, double o
     nk(j, 2) = roll_normal_at(p.midpoint, p.normal, opt.roll_axis_m);
     for (int c = 0; c < 3; ++c) Vn(j, c) = nk(j, c);
     Vn(j, 2) += kI * W * p.normal.y() / omega;
+    for (int q = 0; q < nw_in; ++q) {
+      const CrossFlowIncidentWave& w = incident[q];
+      const double k = w.wave_number_1_m, sc = w.sin_heading;
+      const cd mean = -kI * (grav / w.omega_rad_s) * exp_panel_integral(p, k, -sc) / p.length;
+      Vn(j, 3 + q) = -k * cd(p.normal.y(), sc * p.normal.x()) * mean;
+    }
   }
 
   Eigen::MatrixXcd A = Eigen::MatrixXcd::Zero(N + M, N), S(N + M, N);
@@ -196,7 +209,7 @@ CrossFlowRadiation solve_cross_flow_radiation(const SectionGeometry& g, double o
       const cd cphis = c.sign / grav * W * W * G * c.into.x();                     // times d(phi)/ds
       A(i, c.j1) -= cphi * c.alpha - cphis * c.ds;
       A(i, c.j2) -= cphi * c.beta + cphis * c.ds;
-      for (int m = 0; m < 3; ++m) B(i, m) += c.sign / grav * W * W * G * Vn(c.j1, m) * panels[c.j1].normal.x();
+      for (int m = 0; m < nc; ++m) B(i, m) += c.sign / grav * W * W * G * Vn(c.j1, m) * panels[c.j1].normal.x();
     }
   }
 
@@ -215,7 +228,8 @@ CrossFlowRadiation solve_cross_flow_radiation(const SectionGeometry& g, double o
   r.tau = green.tau();
   r.waves = green.waves();
   Eigen::Matrix3cd T = Eigen::Matrix3cd::Zero();
-  for (int j = 0; j < 3; ++j) {
+  Eigen::MatrixXcd pressure(N, nc);  // phi + (i W / omega) d(phi)/dy, internal
+  for (int j = 0; j < nc; ++j) {
     Eigen::VectorXcd col = phi.col(j), dphids(N);
     for (const PiecePanels& pp : pieces) {
       double perimeter = 0.0;
@@ -225,14 +239,23 @@ CrossFlowRadiation solve_cross_flow_radiation(const SectionGeometry& g, double o
     for (int p = 0; p < N; ++p) {
       const Vector2d t = (panels[p].end - panels[p].start) / panels[p].length;
       const cd dphidy = Vn(p, j) * panels[p].normal.x() + dphids(p) * t.x();
-      const cd effective = col(p) + kI * W / omega * dphidy;
-      for (int k = 0; k < 3; ++k) T(k, j) -= effective * nk(p, k) * panels[p].length;
+      pressure(p, j) = col(p) + kI * W / omega * dphidy;
     }
+  }
+  for (int j = 0; j < 3; ++j)
+    for (int p = 0; p < N; ++p)
+      for (int k = 0; k < 3; ++k) T(k, j) -= pressure(p, j) * nk(p, k) * panels[p].length;
+  r.pressure_potential = pressure.leftCols(3).conjugate();
+  for (int q = 0; q < nw_in; ++q) {
+    Eigen::Vector3cd d = Eigen::Vector3cd::Zero();
+    for (int p = 0; p < N; ++p)
+      for (int k = 0; k < 3; ++k) d(k) += pressure(p, 3 + q) * nk(p, k) * panels[p].length;
+    r.diffraction.push_back(d.conjugate());
   }
   r.added_mass = opt.rho_kg_m3 * T.real();
   r.damping = opt.rho_kg_m3 * omega * T.imag();
   r.panels = panels;
-  r.potential = phi.conjugate();
+  r.potential = phi.leftCols(3).conjugate();
 
   r.corner_potential.resize(static_cast<Eigen::Index>(corners.size()), 3);
   r.corner_slope.resize(static_cast<Eigen::Index>(corners.size()), 3);
@@ -261,7 +284,7 @@ CrossFlowRadiation solve_cross_flow_radiation(const SectionGeometry& g, double o
       cd sum = 0.0;
       for (int p = 0; p < N; ++p) {
         const Panel& pn = panels[p];
-        sum += (Vn(p, j) - phi(p, j) * cd(a * pn.normal.y(), -s * a * pn.normal.x())) * exp_panel_integral(pn, a, s);
+        sum += (Vn(p, j) - phi(p, j) * cd(a * pn.normal.y(), -s * a * pn.normal.x())) * exp_panel_integral(pn, a, double(s));
       }
       for (std::size_t ci = 0; ci < corners.size(); ++ci) {
         const Corner& c = corners[ci];

@@ -26,6 +26,14 @@
 
 namespace driftstrip {
 
+/// An incident wave of the section's diffraction problem, per unit amplitude: phi_0 = (i g / omega_0) e^{k z - i k y sin chi}
+/// (API convention, as strip.h's STF integrals; the factor e^{-i k x cos chi} of the station is the strip sum's).
+struct CrossFlowIncidentWave {
+  double wave_number_1_m = 0.0;  ///< k of the incident wave (not omega^2 / g in a strip's oblique or encountered wave)
+  double sin_heading = 0.0;      ///< sin chi of its direction relative to the section's x axis (+1: towards +y)
+  double omega_rad_s = 0.0;      ///< its frequency omega_0 (the amplitude's g / omega_0)
+};
+
 /// Radiation of one section in a cross-flow at one frequency (all nine mode pairs: the stream couples sway, heave
 /// and roll even on a symmetric section).
 struct CrossFlowRadiation {
@@ -38,6 +46,13 @@ struct CrossFlowRadiation {
   /// a_kj, b_kj per unit length from the pressure with its convective term: T_kj = -int (phi_j + (i W / omega)
   /// d(phi_j)/dy) n_k ds (internal convention), a = rho Re T, b = rho omega Im T.
   Eigen::Matrix3d added_mass, damping;
+  /// phi_j + (W / (i omega)) d(phi_j)/dy at the panel midpoints (API): the potential whose -rho (i omega) times is the
+  /// pressure, so that a, b = the section_bem relation a = rho Re T, b = -rho omega Im T with T = -int psi n ds.
+  Eigen::Matrix<std::complex<double>, Eigen::Dynamic, 3> pressure_potential;
+  /// Per incident wave: D_b = int n_b (phi_7 + (W / (i omega)) d(phi_7)/dy) ds (API, per unit wave amplitude; b = sway,
+  /// heave, roll about the roll axis), the diffraction potential phi_7 solved in the stream with d(phi_7)/dn =
+  /// -d(phi_0)/dn: what strip.cpp's STF diffraction D_b is, without Haskind's shortcut (which needs the reversed stream).
+  std::vector<Eigen::Vector3cd> diffraction;
   std::vector<StreamWave> waves;  ///< the waves the section radiates (their wave numbers and sides)
   /// Per wave n (row, as `waves`) and mode j (column): the far-field potential phi -> C e^{k z} e^{-i side k y} of that wave
   /// per unit velocity amplitude (API convention; side the half of the spectrum, StreamWaveTerm::side),
@@ -53,7 +68,8 @@ struct CrossFlowRadiation {
 /// @param[in] cross_flow_m_s W (m/s), the stream along +y; 0 gives the still-water problem
 /// @param[in] opt fluid, roll axis, irregular-frequency removal (green_function and use_symmetry are not used)
 /// @return the coefficients @throws std::invalid_argument for bad geometry, omega, or tau at 1/4
+/// @param[in] incident incident waves whose diffraction is solved in the same system (CrossFlowRadiation::diffraction)
 CrossFlowRadiation solve_cross_flow_radiation(const SectionGeometry& g, double omega_rad_s, double cross_flow_m_s,
-                                              const BemOptions& opt);
+                                              const BemOptions& opt, const std::vector<CrossFlowIncidentWave>& incident = {});
 
 }  // namespace driftstrip

@@ -483,8 +483,10 @@ void section_wave_forces(const PreparedSection& s, double k, double cos_chi, dou
 }
 
 /// strip_excitation on prepared sections. @param[in] hull prepared sections @param[in] wave incident wave
-/// @param[in] opt options
-WaveExcitation excitation_of(const PreparedHull& hull, const WaveCondition& wave, const StripOptions& opt) {
+/// @param[in] opt options @param[in] given_d null: STF's Haskind form from the potentials; else per sorted station the
+/// diffraction integral D_b at the station without its longitudinal phase, roll about the section's roll axis
+WaveExcitation excitation_of(const PreparedHull& hull, const WaveCondition& wave, const StripOptions& opt,
+                             const std::vector<Eigen::Vector3cd>* given_d = nullptr) {
   if (!(wave.omega_e_rad_s > 0)) throw std::invalid_argument("strip_excitation: omega_e must be > 0");
   if (std::abs(hull.omega_e_rad_s - wave.omega_e_rad_s) > 1e-9 * wave.omega_e_rad_s)
     throw std::invalid_argument("strip_excitation: sections solved at another frequency than omega_e");
@@ -501,6 +503,7 @@ WaveExcitation excitation_of(const PreparedHull& hull, const WaveCondition& wave
     if (s.empty) continue;
     Eigen::Vector3cd fk, d;
     section_wave_forces(s, k, cos_chi, sin_chi, w0, rho, g, fk, d);
+    if (given_d) d = std::exp(Complex(0.0, -k * s.x_m * cos_chi)) * (s.roll_shift.cast<Complex>() * (*given_d)[i]);
     if (i == 0) d_aft = d;
     for (Mode j : kAllModes) {
       const int b = base_mode(j);
@@ -563,6 +566,18 @@ StripCondition strip_condition(const StripHull& hull, const std::vector<Radiatio
                                const StripOptions& opt) {
   const PreparedHull prepared = prepare(hull.impl(), sections, opt);
   return {coefficients_of(prepared, wave.speed_m_s), excitation_of(prepared, wave, opt)};
+}
+
+StripCondition strip_condition_with_diffraction(const StripHull& hull, const std::vector<RadiationSolution>& sections,
+                                               const WaveCondition& wave, const std::vector<Eigen::Vector3cd>& diffraction,
+                                               const StripOptions& opt) {
+  const StripHull::Impl& h = hull.impl();
+  if (diffraction.size() != h.stations.size())
+    throw std::invalid_argument("strip: one diffraction integral per station is needed");
+  std::vector<Eigen::Vector3cd> sorted(h.order.size());
+  for (std::size_t i = 0; i < h.order.size(); ++i) sorted[i] = diffraction[h.order[i]];
+  const PreparedHull prepared = prepare(h, sections, opt);
+  return {coefficients_of(prepared, wave.speed_m_s), excitation_of(prepared, wave, opt, &sorted)};
 }
 
 SectionalExcitation sectional_excitation(const SectionGeometry& geometry, const RadiationSolution& solution, const WaveCondition& wave,

@@ -138,6 +138,17 @@ class StripHull {
 StripCondition strip_condition(const StripHull& hull, const std::vector<RadiationSolution>& sections, const WaveCondition& wave,
                                const StripOptions& opt = {});
 
+/// strip_condition with each station's diffraction integral given, D_b = Int_c n_b phi_7 dl (per unit wave amplitude,
+/// API convention, at the station without its phase e^{-i k x cos chi}, b = sway, heave, roll about the section
+/// solution's roll axis), instead of STF's Haskind form from the radiation potentials: for sections solved in the
+/// incident wave itself (a section in a cross-flow, cross_flow_section.h, where Haskind's form would need the
+/// reversed stream). Froude-Krylov, the U d/dx terms and the transom term as strip_condition.
+/// @param[in] hull stations @param[in] sections their radiation solutions at wave.omega_e_rad_s
+/// @param[in] wave incident wave @param[in] diffraction D_b per station, in the stations' order @param[in] opt options
+StripCondition strip_condition_with_diffraction(const StripHull& hull, const std::vector<RadiationSolution>& sections,
+                                               const WaveCondition& wave, const std::vector<Eigen::Vector3cd>& diffraction,
+                                               const StripOptions& opt = {});
+
 // ---- lower-level pieces, exposed for tests --------------------------------------------------
 
 /// Trapezoid weights for integrating over the (sorted, strictly increasing) positions x.

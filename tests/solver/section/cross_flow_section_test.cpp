@@ -124,6 +124,48 @@ TEST(CrossFlowSection, SmallStreamExpandsInTau) {
   }
 }
 
+TEST(CrossFlowSection, DiffractionInStillWaterIsSectionBems) {
+  // beam seas (k = omega^2 / g, sin chi = +-1), no interior points: the same panel system as section_bem's diffraction,
+  // whose force is i omega rho D_b (API convention)
+  BemOptions o;
+  o.remove_irregular_frequencies = false;
+  const SectionGeometry g = ship_section(1.2, 1.0, 0.3, 8, 0.3);
+  for (double omega : {0.9, 2.2})
+    for (int dir : {+1, -1}) {
+      const CrossFlowRadiation c = solve_cross_flow_radiation(g, omega, 0.0, o, {{omega * omega / o.g_m_s2, double(dir), omega}});
+      const SectionExcitation e = solve_beam_diffraction(g, omega, dir, o);
+      const Eigen::Vector3cd force = cd(0.0, omega * o.rho_kg_m3) * c.diffraction.front();
+      EXPECT_LT((force - e.diffraction).norm(), 1e-9 * e.diffraction.norm()) << "omega " << omega << " dir " << dir;
+    }
+}
+
+TEST(CrossFlowSection, DirectDiffractionTendsToHaskindsForm) {
+  // an oblique wave (k != omega_e^2 / g, as in a strip): STF's Haskind form D_b = -omega_0 int psi_b (i n_z + n_y sin chi)
+  // e^{k z - i k y sin chi} ds and the direct solve agree as the panels are refined (the same continuous problem);
+  // measured 4.9e-4 / 1.4e-4 / 3.6e-5 of |D| at 24 / 48 / 96 panels (second order)
+  BemOptions o;
+  const double omega_e = 1.6, omega0 = 1.2, k = omega0 * omega0 / o.g_m_s2, sc = std::sin(2.4);
+  double previous = 0.0;
+  for (int n : {4, 8, 16}) {
+    const SectionGeometry g = ship_section(1.2, 1.0, 0.3, n);
+    const CrossFlowRadiation c = solve_cross_flow_radiation(g, omega_e, 0.0, o, {{k, sc, omega0}});
+    Eigen::Vector3cd haskind = Eigen::Vector3cd::Zero();
+    for (std::size_t p = 0; p < c.panels.size(); ++p) {
+      const Panel& pn = c.panels[p];
+      const cd e = std::exp(cd(k * pn.midpoint.y(), -k * sc * pn.midpoint.x()));
+      for (int b = 0; b < 3; ++b)
+        haskind(b) += -omega0 * c.potential(static_cast<Eigen::Index>(p), b) * cd(sc * pn.normal.x(), pn.normal.y()) * e * pn.length;
+    }
+    const double rel = (haskind - c.diffraction.front()).norm() / haskind.norm();
+    std::printf("[ measured ] %zu panels: direct against Haskind %.2e\n", c.panels.size(), rel);
+    if (previous > 0.0) {
+      EXPECT_LT(rel, 0.5 * previous);
+    }
+    EXPECT_LT(rel, 1e-2);
+    previous = rel;
+  }
+}
+
 /// Green's theorem for phi and its conjugate (internal convention): int_S (phi* V_n - phi V_n*) ds equals the flux of
 /// the radiated waves, i sum towards |C|^2 (side + 2 W sigma / g), plus the waterline terms -J(y_s)/g + J(y_p)/g,
 /// J = -2 i omega W |phi|^2 + W^2 (phi* phi_y - phi phi_y*). Returns |lhs - rhs| / |lhs|.

@@ -1,0 +1,126 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Tests of solver/seakeeping/tau_strip: the second drift method on SR108.
+#include "solver/seakeeping/tau_strip.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "geometry/hydrostatics.h"
+#include "geometry/mesh_io.h"
+#include "solver/pipeline/seakeeping_case.h"
+
+namespace driftstrip {
+namespace {
+
+struct Sr108 {
+  SeakeepingCase sc;
+  Sr108() {
+    sc.mesh = load_mesh(std::string(DRIFTSTRIP_SOURCE_DIR) + "/meshes/sr108.stl").mesh;
+    const double zw = 9.5;
+    const Hydrostatics h = compute_hydrostatics(*sc.mesh, zw);
+    MassProperties mass;
+    mass.mass_kg = 1025 * h.volume_m3;
+    mass.cog_m = Eigen::Vector3d(h.center_of_buoyancy_m.x(), 0, 9.55 - zw);
+    mass.inertia_about_cog_kg_m2 =
+        mass.mass_kg * Eigen::Vector3d(8.331 * 8.331, 42.0 * 42.0, 42.0 * 42.0).asDiagonal().toDenseMatrix();
+    sc.waterline_z_m = zw;
+    sc.mass_hull = mass;
+    sc.sections.stations = 16;
+    sc.sections.panels = 30;
+    sc.lpp_m = 175;
+    sc.roll_damping = std::make_shared<FractionOfCriticalRollDamping>(0.05);
+  }
+};
+const Sr108& sr108() {
+  static const Sr108 s;
+  return s;
+}
+double omega_of(double lambda_over_l) { return std::sqrt(9.81 * 2 * M_PI / (lambda_over_l * 175.0)); }
+
+double scale_of(const Vector5cd& v) { return v.cwiseAbs().maxCoeff(); }
+
+TauStripSolver tau_solver() {
+  SeakeepingProblem own = make_problem(sr108().sc, 0.0);
+  own.frequency_grid = 0;
+  return TauStripSolver(std::move(own));
+}
+
+TEST(TauStrip, WithoutCrossFlowItIsTheOrdinaryStripMethod) {
+  // beta = 0: the ordinary strip method on the same cut, wave for wave; at zero speed a drift angle only turns the
+  // waves (chi + beta in hull axes), and the travel-frame motions are the hull-frame ones turned by -beta
+  SeakeepingProblem own = make_problem(sr108().sc, 0.0);
+  own.frequency_grid = 0;
+  SeakeepingSolver ordinary(own);
+  TauStripSolver tau(own);
+  const double U = 0.15 * std::sqrt(9.81 * 175);
+  for (double chi : {180.0, 90.0, 135.0}) {
+    const ConditionResult o = ordinary.solve(U, chi, omega_of(1.0)), t = tau.solve(0.0, U, chi, omega_of(1.0));
+    for (int j = 0; j < 5; ++j) EXPECT_EQ(o.motion_hull(j), t.motion_hull(j)) << "chi " << chi << " mode " << j;
+    const ConditionResult o0 = ordinary.solve(0.0, chi + 5.0, omega_of(1.0)), t0 = tau.solve(5.0, 0.0, chi, omega_of(1.0));
+    for (int j = 0; j < 5; ++j) EXPECT_EQ(o0.motion_hull(j), t0.motion_hull(j)) << "chi " << chi << " mode " << j;
+    // the surge of G the rotations give (pitch z_G - yaw y_G, hull axes), in travel axes for the way back
+    const double beta = 5.0 * M_PI / 180.0;
+    const Eigen::Vector3d cog = make_problem(sr108().sc, 0.0).mass_travel.cog_m;
+    const Complex surge_h = t0.motion_hull(index(Mode::Pitch)) * cog.z() - t0.motion_hull(index(Mode::Yaw)) * cog.y();
+    const Complex surge_t = std::cos(beta) * surge_h + std::sin(beta) * t0.motion_hull(index(Mode::Sway));
+    const Vector5cd back = travel_to_hull(t0.motion_travel, beta, surge_t);
+    EXPECT_LT((back - t0.motion_hull).norm(), 1e-12 * t0.motion_hull.norm());
+  }
+  EXPECT_EQ(tau.cross_flow_solves(), 0);
+}
+
+TEST(TauStrip, MirrorSymmetryBetaChiAgainstMinusBetaMinusChi) {
+  // the hull's own sections are symmetric: (beta, chi) and (-beta, -chi) are mirror images (W -> -W, chi_h -> -chi_h),
+  // so the hull-frame amplitudes agree (sway, roll, yaw change sign)
+  TauStripSolver tau = tau_solver();
+  const double U = 0.275 * std::sqrt(9.81 * 175);
+  for (double beta : {5.0, 10.0})
+    for (double chi : {180.0, 90.0, 135.0})
+      for (double r : {0.6, 1.2}) {
+        const ConditionResult a = tau.solve(beta, U, chi, omega_of(r)), b = tau.solve(-beta, U, std::fmod(360.0 - chi, 360.0), omega_of(r));
+        ASSERT_TRUE(a.solved && b.solved) << a.note;
+        for (int j = 0; j < 5; ++j)
+          EXPECT_NEAR(std::abs(a.motion_hull(j)), std::abs(b.motion_hull(j)), 1e-8 * scale_of(a.motion_hull))
+              << "beta " << beta << " chi " << chi << " lambda/L " << r << " mode " << j;
+      }
+  EXPECT_GT(tau.cross_flow_solves(), 0);
+}
+
+TEST(TauStrip, SmallDriftTendsToTheOrdinaryStripMethod) {
+  // beta -> 0: the cross-flow W = -U sin beta -> 0 and the solution tends to the ordinary strip method's; it differs at
+  // beta -> 0+ by the two discretisations of the same limit only (diffraction solved directly instead of Haskind's form,
+  // the interior points 2 % of the beam below the waterline: theory.md section 11), measured below 2e-3 of the largest
+  // response
+  TauStripSolver tau = tau_solver();
+  SeakeepingProblem own = make_problem(sr108().sc, 0.0);
+  own.frequency_grid = 0;
+  SeakeepingSolver ordinary(std::move(own));
+  const double U = 0.15 * std::sqrt(9.81 * 175);
+  double worst = 0;
+  for (double chi : {180.0, 90.0, 135.0})
+    for (double r : {0.5, 1.0, 1.5}) {
+      const ConditionResult o = ordinary.solve(U, chi, omega_of(r)), t = tau.solve(1e-4, U, chi, omega_of(r));
+      worst = std::max(worst, (o.motion_hull - t.motion_hull).cwiseAbs().maxCoeff() / scale_of(o.motion_hull));
+    }
+  std::printf("[ measured ] beta 1e-4 deg against the ordinary strip method: %.2e of the largest response\n", worst);
+  EXPECT_LT(worst, 2e-3);
+}
+
+TEST(TauStrip, DriftCouplingsStartLinearlyInBeta) {
+  // head seas on the symmetric hull: sway, roll and yaw are zero at beta = 0 and odd in beta, so they double from
+  // beta = 0.5 to 1 deg
+  TauStripSolver tau = tau_solver();
+  const double U = 0.15 * std::sqrt(9.81 * 175);
+  for (double r : {0.6, 1.2}) {
+    const ConditionResult a = tau.solve(0.5, U, 180.0, omega_of(r)), b = tau.solve(1.0, U, 180.0, omega_of(r));
+    for (Mode m : {Mode::Sway, Mode::Roll, Mode::Yaw})
+      EXPECT_NEAR(std::abs(b.motion_hull(index(m))) / std::abs(a.motion_hull(index(m))), 2.0, 0.05)
+          << "lambda/L " << r << " mode " << index(m);
+  }
+}
+
+}  // namespace
+}  // namespace driftstrip
