@@ -354,7 +354,7 @@ SolveCase parse_case(const std::string& text, const std::string& path, bool chec
     Section s(table_of("conditions"), "conditions", path, &c.key_lines);
     if (!s.present())
       throw InputError(path + ": missing table [conditions] with froude (or speed_kn), heading_deg and wave lengths");
-    s.set_hint("froude, speed_kn, drift_deg, heading_deg, wavelength_over_lpp, omega_rad_s, auto_frequencies");
+    s.set_hint("froude, speed_kn, drift_deg, drift_method, heading_deg, wavelength_over_lpp, omega_rad_s, auto_frequencies");
     if (auto v = s.boolean("auto_frequencies")) c.auto_frequencies = *v;
     const auto fr = s.numbers("froude"), kn = s.numbers("speed_kn");
     if (fr.has_value() == kn.has_value()) s.fail("froude", "give exactly one of froude = [...] and speed_kn = [...]");
@@ -365,6 +365,28 @@ SolveCase parse_case(const std::string& text, const std::string& path, bool chec
     for (double v : c.speed_kn)
       if (v < 0 || v > 100) s.fail("speed_kn", "speeds must lie from 0 to 100 kn");
     if (auto v = s.numbers("drift_deg")) c.drift_deg = *v;
+    if (const toml::node* m = s.node("drift_method")) {
+      // "asm" | "tau" | ["asm", "tau"]
+      std::vector<std::string> methods;
+      auto take = [&](const toml::node& e) {
+        const auto* str = e.as_string();
+        if (!str || (str->get() != "asm" && str->get() != "tau"))
+          s.fail("drift_method", "expected \"asm\" (the Alternative Strip Method), \"tau\" (the hull's own sections in the "
+                                 "cross-flow) or a list of both");
+        if (std::find(methods.begin(), methods.end(), str->get()) != methods.end()) s.fail("drift_method", "a method is repeated");
+        methods.push_back(str->get());
+      };
+      if (const toml::array* a = m->as_array()) {
+        for (const auto& e : *a) take(e);
+        if (methods.empty()) s.fail("drift_method", "the list is empty");
+      } else {
+        take(*m);
+      }
+      c.drift_method = methods;
+      if (!c.offsets_path.empty() && std::find(methods.begin(), methods.end(), "tau") != methods.end())
+        s.fail("drift_method", "the tau method needs the hull as a mesh ([hull] mesh): it solves the hull's own sections at "
+                               "every drift angle, and an offset file holds one cut");
+    }
     for (double b : c.drift_deg)
       if (!(std::abs(b) < 90)) s.fail("drift_deg", "drift angles must lie strictly between -90 and 90 degrees");
     if (auto v = s.numbers("heading_deg")) c.heading_deg = *v;

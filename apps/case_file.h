@@ -94,6 +94,9 @@ struct SolveCase {
   std::vector<double> froude;  ///< or from speed_kn
   std::vector<double> speed_kn;
   std::vector<double> drift_deg{0.0};
+  /// The drift methods to solve the case by ("asm", "tau"; docs/formats.md#case-file): the first one's results are the
+  /// main outputs, a second one's go to a folder of its own beside a comparison of the two.
+  std::vector<std::string> drift_method{"asm"};
   std::vector<double> heading_deg{180.0};
   std::vector<double> wavelength_over_lpp;  ///< either these ...
   std::vector<double> omega_rad_s;          ///< ... or these

@@ -37,6 +37,9 @@ struct EquilibriumArgs {
 
 int run_equilibrium(const EquilibriumArgs& a) {
   const SolveCase c = read_case(a.case_file);
+  if (c.drift_method != std::vector<std::string>{"asm"})
+    throw InputError(a.case_file + ": [conditions] drift_method: driftstrip equilibrium balances the wave drift force of the "
+                     "ASM (the tau method has no mean wave forces yet); leave drift_method out or set it to \"asm\"");
   if (!c.equilibrium) throw InputError(c.case_path + ": missing table [equilibrium] with the steady load (docs/formats.md#case-file)");
   const EquilibriumSpec& eq = *c.equilibrium;
   const int threads = a.threads > 0 ? a.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));

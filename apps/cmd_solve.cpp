@@ -47,26 +47,33 @@ int run_solve(const SolveArgs& a) {
   std::vector<std::string> table_labels;
   if (c.offsets) fs::create_directories(tmp / "offsets");
   PipelineHooks hooks;
-  Progress progress(static_cast<long>(pc.sc.drift_deg.size() * pc.sc.speed_m_s.size() * pc.sc.heading_deg.size() *
-                                      pc.sc.omega_rad_s.size()),
-                    "solve");
-  hooks.progress = [&](long done, long) { progress.update(done); };
+  const long waves = static_cast<long>(pc.sc.drift_deg.size() * pc.sc.speed_m_s.size() * pc.sc.heading_deg.size() *
+                                       pc.sc.omega_rad_s.size());
+  Progress progress(waves * static_cast<long>(c.drift_method.size()), "solve");
+  std::size_t method = 0;  // the drift method being solved (c.drift_method)
+  hooks.progress = [&](long done, long) { progress.update(done + static_cast<long>(method) * waves); };
   hooks.cancel = [] { return interrupted(); };
   hooks.cut = [&](const DriftResult& d) {
     for (const auto& n : d.table.notes) fmt::print(stderr, "note: drift {} deg: {}\n", d.drift_deg, n);
     for (const auto& w : d.warnings) fmt::print(stderr, "warning: drift {} deg: {}\n", d.drift_deg, w);
-    if (!c.offsets) return;
+    if (!c.offsets || method > 0 || d.method == "tau") return;  // the tau method's sections are the cut at 0 deg
     write_file_atomic((tmp / fmt::format("offsets/beta_{:g}.off", d.drift_deg)).string(), offset_table_to_text(d.table));
     tables.push_back(d.table);
     table_labels.push_back(fmt::format("beta = {:g} deg", d.drift_deg));
   };
-  SeakeepingResults res;
+  // one solve per drift method: the first one's results are the folder's, a second one's go to a folder of its own
+  std::vector<SeakeepingResults> by_method;
   try {
-    res = solve_case(pc.sc, hooks);
+    for (method = 0; method < c.drift_method.size(); ++method) {
+      SeakeepingCase sc = pc.sc;
+      sc.drift_method = c.drift_method[method] == "tau" ? DriftMethod::Tau : DriftMethod::Asm;
+      by_method.push_back(solve_case(sc, hooks));
+    }
   } catch (const Cancelled&) {
     throw Interrupted();
   }
   progress.finish();
+  SeakeepingResults& res = by_method.front();
 
   SolveReport report;
   report.case_name = fs::path(c.case_path).filename().string();
@@ -90,7 +97,28 @@ int run_solve(const SolveArgs& a) {
     report.figures.insert(report.figures.begin(), rd.begin(), rd.end());
   }
   if (report.body_plan) write_file_atomic((tmp / "offsets/body_plan.svg").string(), offsets_svg(tables, table_labels));
+  // the other drift methods: their tables in a folder each, and the comparison beside the first one's
+  for (std::size_t m = 1; m < by_method.size(); ++m) {
+    const fs::path sub = tmp / c.drift_method[m];
+    fs::create_directories(sub);
+    SolveReport other = report;
+    other.results = &by_method[m];
+    write_tables(by_method[m], other, sub);
+    write_roll_damping(by_method[m], pc, c, sub);
+    if (!c.seaways.empty()) write_statistics(by_method[m], c, sub);
+    nlohmann::json s_m = summary_json(c, pc, by_method[m]);
+    s_m["drift_method"] = c.drift_method[m];
+    write_file_atomic((sub / "summary.json").string(), s_m.dump(2) + "\n");
+  }
+  if (by_method.size() > 1) {
+    std::vector<std::pair<std::string, const SeakeepingResults*>> sets;
+    for (std::size_t m = 0; m < by_method.size(); ++m) sets.emplace_back(c.drift_method[m], &by_method[m]);
+    const auto figs = write_drift_method_comparison(sets, c, tmp, c.plots);
+    report.figures.insert(report.figures.end(), figs.begin(), figs.end());
+  }
   nlohmann::json summary = summary_json(c, pc, res);
+  summary["drift_method"] = c.drift_method.front();
+  if (by_method.size() > 1) summary["other_drift_methods"] = std::vector<std::string>(c.drift_method.begin() + 1, c.drift_method.end());
   if (c.plots) summary["plots"] = write_solve_report(report, tmp);
   write_file_atomic((tmp / "summary.json").string(), summary.dump(2) + "\n");
   write_file_atomic((tmp / "README.txt").string(), folder_readme(c, summary));

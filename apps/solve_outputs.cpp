@@ -204,6 +204,68 @@ std::vector<std::pair<std::string, std::string>> write_drift_force_plots(const S
   return figures;
 }
 
+std::vector<std::pair<std::string, std::string>> write_drift_method_comparison(
+    const std::vector<std::pair<std::string, const SeakeepingResults*>>& sets, const SolveCase& c, const std::filesystem::path& dir,
+    bool plots) {
+  std::ostringstream o;
+  o << "method,drift_deg,heading_deg,froude,speed_m_s,omega_rad_s,omega_e_rad_s,wavelength_over_lpp,frame,mode,amplitude,phase_deg,"
+       "amplitude_nondim\n";
+  // translations per A, rotations per k A (docs/conventions.md)
+  auto nondim = [](const ConditionResult& r, int j, Complex v) { return j == 1 || j == 0 ? std::abs(v) : std::abs(v) / r.wave_number_1_m; };
+  for (const auto& [name, res] : sets)
+    for (std::size_t d = 0; d < res->drift_deg.size(); ++d)
+      for (std::size_t s = 0; s < res->speed_m_s.size(); ++s)
+        for (std::size_t h = 0; h < res->heading_deg.size(); ++h)
+          for (std::size_t w = 0; w < res->omega_rad_s.size(); ++w) {
+            const ConditionResult& r = res->at(d, s, h, w);
+            if (!r.solved) continue;
+            for (int f = 0; f < 2; ++f)
+              for (int j = 0; j < 5; ++j) {
+                const Complex v = f == 0 ? r.motion_hull(j) : r.motion_travel(j);
+                o << name << "," << num10(res->drift_deg[d]) << "," << num10(res->heading_deg[h]) << "," << num10(r.froude) << ","
+                  << num10(res->speed_m_s[s]) << "," << num10(res->omega_rad_s[w]) << "," << num10(r.omega_e_rad_s) << ","
+                  << num10(r.wavelength_over_lpp) << "," << (f == 0 ? "hull" : "travel") << "," << kModes[j] << "," << num10(std::abs(v))
+                  << "," << num10(std::abs(v) > 0 ? std::arg(v) * 180 / M_PI : 0.0) << "," << num10(nondim(r, j, v)) << "\n";
+              }
+          }
+  write_file_atomic((dir / "drift_methods.csv").string(), o.str());
+  std::vector<std::pair<std::string, std::string>> figures;
+  if (!plots || sets.empty()) return figures;
+  std::filesystem::create_directories(dir / "plots");
+  const SeakeepingResults& ref = *sets.front().second;
+  const double g = c.fluid.g_m_s2, L = c.lpp_m;
+  const char* units[5] = {"|sway| / A", "|heave| / A", "|roll| / kA", "|pitch| / kA", "|yaw| / kA"};
+  for (std::size_t s = 0; s < ref.speed_m_s.size(); ++s)
+    for (std::size_t h = 0; h < ref.heading_deg.size(); ++h)
+      for (int j = 0; j < 5; ++j) {
+        const double fr = ref.speed_m_s[s] / std::sqrt(g * L);
+        LinePlot plot;
+        plot.title = fmt::format("{} by drift method, heading {:g} deg, Fn {:.3f}, hull axes", kModes[j], ref.heading_deg[h], fr);
+        plot.x_label = "wave length / Lpp";
+        plot.y_label = units[j];
+        for (std::size_t d = 0; d < ref.drift_deg.size(); ++d)
+          for (std::size_t m = 0; m < sets.size(); ++m) {
+            if (ref.drift_deg[d] == 0.0 && m > 0) continue;  // at beta = 0 the methods are the same strip method
+            const SeakeepingResults& res = *sets[m].second;
+            PlotSeries ser{ref.drift_deg[d] == 0.0 ? std::string("beta = 0 (both methods)")
+                                                   : fmt::format("{}, beta = {:g} deg", sets[m].first, ref.drift_deg[d]),
+                           {}, {}};
+            for (std::size_t w = 0; w < res.omega_rad_s.size(); ++w) {
+              const ConditionResult& r = res.at(d, s, h, w);
+              if (!r.solved) continue;
+              ser.x.push_back(r.wavelength_over_lpp);
+              ser.y.push_back(nondim(r, j, r.motion_hull(j)));
+            }
+            if (!ser.x.empty()) plot.series.push_back(ser);
+          }
+        if (plot.series.empty()) continue;
+        const std::string name = fmt::format("plots/drift_methods_{}_heading{:g}_fn{:.3f}.svg", kModes[j], ref.heading_deg[h], fr);
+        write_file_atomic((dir / name).string(), line_plot_svg(plot));
+        figures.emplace_back(name, plot.title);
+      }
+  return figures;
+}
+
 LinePlot roll_damping_stack_plot(const std::string& title, const std::vector<double>& omega, const std::vector<double>& potential,
                                  const std::vector<RollDampingParts>& parts, const std::function<double(double)>& hat) {
   const char* names[] = {"wave (section BEM)", "+ friction", "+ eddy making", "+ hull lift", "+ bilge keels", "+ other"};
@@ -385,6 +447,10 @@ nlohmann::json summary_json(const SolveCase& c, const PreparedCase& pc, const Se
     summary["files"]["drift_forces.csv"] = "mean second-order wave forces per A^2 by method (beam-sea-far-field, far-field at zero speed, radiated-energy added "
                                            "resistance, short-wave-asymptote; docs/theory.md section 9), travel and hull frames, "
                                            "sigma = F / (rho g A^2 B^2 / L), N / (rho g A^2 B^2)";
+  if (c.drift_method.size() > 1)
+    summary["files"]["drift_methods.csv"] = "the motions at G of every drift method side by side (asm: the hull turned by beta and cut "
+                                            "across its track; tau: the hull's own sections in the cross-flow, docs/theory.md section "
+                                            "11), hull and travel frames; the other methods' full outputs in their folders";
   if (c.operability) {
     std::string what = "the limiting significant wave height per drift angle, speed, heading and period, and the criterion that sets it";
     if (c.damping_model != "fraction")
@@ -433,6 +499,7 @@ nlohmann::json summary_json(const SolveCase& c, const PreparedCase& pc, const Se
   nlohmann::json per_drift = nlohmann::json::array();
   for (const DriftResult& d : res.drifts)
     per_drift.push_back({{"drift_deg", d.drift_deg},
+                         {"method", d.method},
                          {"stations", d.stations},
                          {"section_solves", d.section_solves},
                          {"mass_matrix_travel", matrix_json(d.mass_matrix_travel)},

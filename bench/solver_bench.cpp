@@ -10,6 +10,7 @@
 #include "solver/pipeline/seaway_statistics.h"
 #include "geometry/hydrostatics.h"
 #include "geometry/mesh_io.h"
+#include "solver/section/cross_flow_section.h"
 #include "solver/section/section_bem.h"
 #include "solver/section/section_panels.h"
 
@@ -45,6 +46,16 @@ void BM_SectionRadiationOnly(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(solve_radiation(g, 0.8, opt).added_mass(1, 1));
 }
 BENCHMARK(BM_SectionRadiationOnly)->Arg(40)->Arg(80)->Unit(benchmark::kMicrosecond);
+
+/// Issue 18: the same section in a cross-flow of 1 m/s (the tau method's section problem): radiation and one
+/// oblique wave's diffraction in one system, against BM_SectionSolve's still-water solve.
+void BM_CrossFlowSectionSolve(benchmark::State& state) {
+  const SectionGeometry g = sr108_station(static_cast<int>(state.range(0)));
+  BemOptions opt;
+  const std::vector<CrossFlowIncidentWave> wave{{0.8 * 0.8 / 9.81, 0.5, 0.8}};
+  for (auto _ : state) benchmark::DoNotOptimize(solve_cross_flow_radiation(g, 0.8, 1.0, opt, wave).added_mass(1, 1));
+}
+BENCHMARK(BM_CrossFlowSectionSolve)->Arg(40)->Arg(80)->Unit(benchmark::kMicrosecond);
 
 /// The SR108 case of the library pipeline (meshes/sr108.stl at T 9.5 m, VERES mass data) with `panels`.
 SeakeepingCase sr108_case(int panels) {
@@ -167,9 +178,11 @@ void BM_Sr108ExampleSolveCase(benchmark::State& state) {
   }
   // arg 2: the fraction model without the sections' beam-sea far field (what it costs: arg 0 against 2)
   if (state.range(0) == 2) c.sections.beam_sea_drift_forces = false;
+  // arg 3: the same case by the tau method (issue 18: its run time against the ASM's, arg 0)
+  if (state.range(0) == 3) c.drift_method = DriftMethod::Tau;
   for (auto _ : state) benchmark::DoNotOptimize(solve_case(c).size());
 }
-BENCHMARK(BM_Sr108ExampleSolveCase)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Sr108ExampleSolveCase)->Arg(0)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond);
 
 /// Issue 14's budget: the statistics of a finished solve, 24 headings x 3 speeds x 3 drift angles x 48 waves, in 10
 /// short-crested sea states (cos-2s, s = 8) with two points (every motion at G in both frames and the 7 quantities of

@@ -24,6 +24,7 @@ struct DriftResult {
   Matrix5d mass_matrix_travel;    ///< rigid-body mass matrix about the origin, travel axes
   Matrix5d restoring_matrix_travel;
   std::vector<std::string> warnings;  ///< e.g. outside the method's range of validity
+  std::string method = "asm";         ///< the drift method that solved it ("asm", "tau"; at 0 deg both are the same)
 };
 
 /// Zero-speed natural periods in the hull frame (NaN where a mode has no restoring).

@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "solver/motions/fixed_point.h"
+#include "solver/seakeeping/tau_strip.h"
 #include "solver/strip/station_hydrostatics.h"
 #include "solver/waves/response_statistics.h"
 
@@ -170,6 +171,76 @@ SeawayLinearisation linearise_roll_in_seaway(SeakeepingSolver& solver, const Sea
   return out;
 }
 
+namespace {
+/// The waves of drift angle d by the tau strip method (docs/theory.md section 11) into res, on the case's threads (the
+/// waves with a cross-flow; those at zero speed, the ordinary strip method's, on this thread afterwards), and its
+/// DriftResult. @param[in] own_cut the hull's own sections @param[in,out] tau the solver (made on first use)
+DriftResult solve_tau_drift(const SeakeepingCase& c, SeakeepingResults& res, std::size_t d, const SeakeepingProblem& own_cut,
+                            std::unique_ptr<TauStripSolver>& tau, const PipelineHooks& hooks, long& done, long total) {
+  if (!tau) tau = std::make_unique<TauStripSolver>(own_cut);
+  const double beta_deg = res.drift_deg[d], beta = beta_deg * M_PI / 180.0;
+  DriftResult dr;
+  dr.drift_deg = beta_deg;
+  dr.method = "tau";
+  dr.table = own_cut.table;
+  dr.table.notes.push_back("tau method: the hull's own sections (cut at 0 deg) in the cross-flow of the drift");
+  dr.mass_travel = rotate_mass_about_z(c.mass_hull, -beta);
+  if (hooks.cut) hooks.cut(dr);
+  const long before = tau->cross_flow_solves();
+  const std::size_t ns = res.speed_m_s.size(), nh = res.heading_deg.size(), nw = res.omega_rad_s.size(), nwaves = ns * nh * nw;
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> stop{false};
+  std::mutex report;
+  std::exception_ptr failure;
+  auto work = [&] {
+    for (std::size_t k; !stop && (k = next.fetch_add(1)) < nwaves;) {
+      const std::size_t s = k / (nh * nw), h = (k / nw) % nh, w = k % nw;
+      if (res.speed_m_s[s] == 0.0) continue;  // the ordinary strip method's solver is not for several threads
+      try {
+        if (hooks.cancel && hooks.cancel()) {
+          stop = true;
+          break;
+        }
+        res.at(d, s, h, w) = tau->solve(beta_deg, res.speed_m_s[s], res.heading_deg[h], res.omega_rad_s[w]);
+        std::lock_guard<std::mutex> lock(report);
+        if (hooks.progress) hooks.progress(++done, total);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(report);
+        if (!failure) failure = std::current_exception();
+        stop = true;
+      }
+    }
+  };
+  {
+    std::vector<std::thread> pool;
+    for (int t = 1; t < std::max(1, c.threads); ++t) pool.emplace_back(work);
+    work();
+    for (auto& th : pool) th.join();
+  }
+  if (failure) std::rethrow_exception(failure);
+  if (hooks.cancel && hooks.cancel()) throw Cancelled();
+  for (std::size_t k = 0; k < nwaves; ++k) {
+    const std::size_t s = k / (nh * nw), h = (k / nw) % nh, w = k % nw;
+    if (res.speed_m_s[s] != 0.0) continue;
+    res.at(d, s, h, w) = tau->solve(beta_deg, 0.0, res.heading_deg[h], res.omega_rad_s[w]);
+    if (hooks.progress) hooks.progress(++done, total);
+  }
+  for (std::size_t k = 0; k < nwaves; ++k) {
+    const std::size_t s = k / (nh * nw), h = (k / nw) % nh, w = k % nw;
+    res.skipped += !res.at(d, s, h, w).solved;
+  }
+  dr.stations = own_cut.table.stations.size();
+  dr.section_solves = tau->cross_flow_solves() - before;
+  const Matrix5d m_hull = rigid_body_mass_matrix(c.mass_hull), c_hull = hydrostatic_restoring(c.hydro_hull, c.mass_hull);
+  dr.mass_matrix_travel = travel_to_hull_matrix(m_hull, -beta);  // hull -> travel
+  dr.restoring_matrix_travel = travel_to_hull_matrix(c_hull, -beta);
+  if (!c.seaways.empty() && c.roll_damping && c.roll_damping->depends_on_roll_amplitude())
+    dr.warnings.push_back("the tau method does not linearise the roll damping in sea states yet: its sea-state statistics use "
+                          "the regular-wave roll damping");
+  return dr;
+}
+}  // namespace
+
 SeakeepingResults solve_case(const SeakeepingCase& c, const PipelineHooks& hooks) {
   if (c.mesh.has_value() == c.table.has_value()) throw std::invalid_argument("solve_case: give a mesh or an offset table");
   SeakeepingResults res;
@@ -203,7 +274,23 @@ SeakeepingResults solve_case(const SeakeepingCase& c, const PipelineHooks& hooks
   };
   const long total = static_cast<long>(res.size());
   long done = 0;
+  if (c.drift_method == DriftMethod::Tau && !c.mesh)
+    throw std::invalid_argument("solve_case: the tau drift method needs the hull mesh (its own sections)");
+  std::unique_ptr<TauStripSolver> tau;  // the tau method's solver, for every drift angle other than 0
   for (std::size_t d = 0; d < res.drift_deg.size(); ++d) {
+    if (c.drift_method == DriftMethod::Tau && res.drift_deg[d] != 0.0) {
+      res.drifts.push_back(solve_tau_drift(c, res, d, *own_cut, tau, hooks, done, total));
+      if (!res.seaway_solutions.empty() || (!c.seaways.empty() && c.roll_damping && c.roll_damping->depends_on_roll_amplitude())) {
+        if (res.seaway_solutions.empty()) {
+          res.seaway_solutions.resize(c.seaways.size());
+          for (auto& sol : res.seaway_solutions) sol.waves.resize(res.size());
+        }
+        const std::size_t first = res.index(d, 0, 0, 0), count = res.speed_m_s.size() * res.heading_deg.size() * res.omega_rad_s.size();
+        for (auto& sol : res.seaway_solutions)
+          std::copy(res.data() + first, res.data() + first + count, sol.waves.begin() + static_cast<std::ptrdiff_t>(first));
+      }
+      continue;
+    }
     SeakeepingProblem p = own_cut && res.drift_deg[d] == 0.0 ? *own_cut : make_problem(c, res.drift_deg[d]);
     // the sections' beam-sea far field costs two more right-hand sides per section solve: only for beam headings
     // the sections' far field (their beam-sea diffraction) serves the beam-sea drift force and, at zero speed, the
@@ -216,6 +303,7 @@ SeakeepingResults solve_case(const SeakeepingCase& c, const PipelineHooks& hooks
                                                           std::find(res.speed_m_s.begin(), res.speed_m_s.end(), 0.0) != res.speed_m_s.end());
     DriftResult dr;
     dr.drift_deg = res.drift_deg[d];
+    dr.method = drift_method_name(c.drift_method);  // at 0 deg the ordinary strip method of either
     dr.table = p.table;
     dr.mass_travel = p.mass_travel;
     const double ratio = travel_breadth_ratio(p.table);

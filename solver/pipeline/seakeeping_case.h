@@ -28,6 +28,14 @@ struct SectionSettings {
   bool beam_sea_drift_forces = true;  ///< SeakeepingProblem::beam_sea_drift_forces
 };
 
+/// How the drift enters the strips (docs/theory.md sections 3 and 11).
+enum class DriftMethod {
+  Asm,  ///< the Alternative Strip Method: the hull turned by beta and cut across its track
+  Tau,  ///< the hull's own sections in the cross-flow U sin(beta) (TauStripSolver)
+};
+/// @return "asm" or "tau"
+inline const char* drift_method_name(DriftMethod m) { return m == DriftMethod::Tau ? "tau" : "asm"; }
+
 /// A seakeeping case: the ship, the water and the conditions.
 struct SeakeepingCase {
   /// The hull: a mesh in the design frame, cut at every drift angle, with its waterline z (= the draft
@@ -49,6 +57,8 @@ struct SeakeepingCase {
   std::vector<Seaway> seaways;
   std::vector<double> drift_deg{0.0}, speed_m_s, heading_deg{180.0}, omega_rad_s;
   int threads = 1;  ///< section solves; the results are identical for any number
+  /// The drift method of the drift angles other than 0 (at 0 both are the ordinary strip method). Tau needs a mesh.
+  DriftMethod drift_method = DriftMethod::Asm;
 };
 
 /// What the pipeline tells its caller while it runs (all optional).

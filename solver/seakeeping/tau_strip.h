@@ -8,9 +8,8 @@
 /// and cut across the track), on the same hull, stations, fluid, mass and roll damping.
 #include "solver/seakeeping/seakeeping.h"
 
-#include <map>
+#include <atomic>
 #include <memory>
-#include <tuple>
 #include <vector>
 
 namespace driftstrip {
@@ -26,20 +25,22 @@ class TauStripSolver {
   /// One wave. Where the cross-flow vanishes (beta = 0 or U = 0) this is the ordinary strip method itself
   /// (SeakeepingSolver on the same cut, the waves turned into hull axes), so beta = 0 reproduces it exactly.
   /// Waves the ship overtakes (omega_e < 0) are not solved in a cross-flow yet: returned unsolved with a note.
+  /// Safe to call from several threads at once for waves with a cross-flow (U sin(beta) != 0); the others use the
+  /// ordinary solver's cache, one thread at a time.
   /// @param[in] drift_deg beta @param[in] speed_m_s U @param[in] heading_deg chi relative to the direction of travel
   /// @param[in] omega_rad_s wave frequency
   /// @return the result (motion_hull primary; motion_travel turned by beta; no mean wave forces)
   ConditionResult solve(double drift_deg, double speed_m_s, double heading_deg, double omega_rad_s);
 
   /// Section solves in a cross-flow so far (stations x waves).
-  long cross_flow_solves() const { return cross_flow_solves_; }
+  long cross_flow_solves() const { return cross_flow_solves_.load(); }
 
  private:
   SeakeepingProblem p_;
   SeakeepingSolver ordinary_;  ///< the ordinary strip method on the same cut (W = 0)
   std::unique_ptr<StripHull> strip_hull_;
   Matrix5d mass_, restoring_;  ///< hull axes, about the origin
-  long cross_flow_solves_ = 0;
+  std::atomic<long> cross_flow_solves_{0};
 };
 
 /// Travel-frame components of a hull-frame 5-vector: v_travel = R(-beta) v_hull for (surge, sway) and (roll, pitch)

@@ -186,10 +186,16 @@ CrossFlowRadiation solve_cross_flow_radiation(const SectionGeometry& g, double o
   Eigen::MatrixXcd A = Eigen::MatrixXcd::Zero(N + M, N), S(N + M, N);
   for (int i = 0; i < N + M; ++i) {
     const Vector2d& x = i < N ? panels[i].midpoint : lid[i - N];
-    for (int j = 0; j < N; ++j) {
-      const auto [gi, dgi] = green.panel(x, panels[j].start, panels[j].end, panels[j].normal, i == j);
-      S(i, j) = gi;
-      A(i, j) = dgi;
+    // the node terms once per node: consecutive panels of a piece share their common node
+    for (const PiecePanels& pp : pieces) {
+      UniformStreamGreen::NodeTerms start = green.node_terms(x, panels[pp.first].start);
+      for (int j = pp.first; j < pp.first + pp.count; ++j) {
+        const UniformStreamGreen::NodeTerms end = green.node_terms(x, panels[j].end);
+        const auto [gi, dgi] = green.panel_with(x, panels[j].start, panels[j].end, panels[j].normal, i == j, start, end);
+        S(i, j) = gi;
+        A(i, j) = dgi;
+        start = end;
+      }
     }
     if (i < N) A(i, i) += kPi;
   }

@@ -149,23 +149,42 @@ UniformStreamGreen::Point UniformStreamGreen::at(const Eigen::Vector2d& p, const
   return out;
 }
 
+UniformStreamGreen::NodeTerms UniformStreamGreen::node_terms(const Eigen::Vector2d& p, const Eigen::Vector2d& q) const {
+  NodeTerms t;
+  for (int h = 0; h < 2; ++h) {
+    t.Z[h] = half_argument(p, q, h == 0 ? +1 : -1);
+    t.logZ[h] = std::log(t.Z[h]);
+  }
+  for (std::size_t k = 0; k < terms_.size(); ++k) {
+    const StreamWaveTerm& tm = terms_[k];
+    t.R[k] = stream_ray_integral(tm.a, tm.pole, t.Z[tm.side > 0 ? 0 : 1]);
+  }
+  return t;
+}
+
 std::pair<cd, cd> UniformStreamGreen::panel(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
                                             const Eigen::Vector2d& n, bool p_is_midpoint) const {
+  return panel_with(p, a, b, n, p_is_midpoint, node_terms(p, a), node_terms(p, b));
+}
+
+std::pair<cd, cd> UniformStreamGreen::panel_with(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                                                 const Eigen::Vector2d& n, bool p_is_midpoint, const NodeTerms& ta,
+                                                 const NodeTerms& tb) const {
   const auto [s1, d1] = log_panel(p, a, b, n, p_is_midpoint);
   // log r3 over the image panel, with the image normal (d/dn_q log |p - q'| = d/dn' log |p - q'| at q')
   const Eigen::Vector2d am(a.x(), -a.y()), bm(b.x(), -b.y()), nm(n.x(), -n.y());
   const auto [s3, d3] = log_panel(p, am, bm, nm, false);
   cd g = s1 - s3, dg = d1 - d3;
   const Eigen::Vector2d t = (b - a).normalized();
-  for (const StreamWaveTerm& tm : terms_) {
+  for (std::size_t k = 0; k < terms_.size(); ++k) {
+    const StreamWaveTerm& tm = terms_[k];
+    const int h = tm.side > 0 ? 0 : 1;
     // Z is linear along the panel: dZ/ds = -t_z + i side t_y; dZ/dn_q = -n_z + i side n_y. int R ds from the
     // antiderivative P = -(R + log Z) / a (dR/dZ = -aR - 1/Z), int dR/dn_q ds = (dZ/dn_q)(R_b - R_a) / (dZ/ds)
     const cd dzds(-t.y(), tm.side * t.x()), dzdn(-n.y(), tm.side * n.x());
-    const cd Za = half_argument(p, a, tm.side), Zb = half_argument(p, b, tm.side);
-    const cd Ra = stream_ray_integral(tm.a, tm.pole, Za), Rb = stream_ray_integral(tm.a, tm.pole, Zb);
-    const cd Pa = -(Ra + std::log(Za)) / tm.a, Pb = -(Rb + std::log(Zb)) / tm.a;
+    const cd Pa = -(ta.R[k] + ta.logZ[h]) / tm.a, Pb = -(tb.R[k] + tb.logZ[h]) / tm.a;
     g -= tm.w * (Pb - Pa) / dzds;
-    dg -= tm.w * dzdn * (Rb - Ra) / dzds;
+    dg -= tm.w * dzdn * (tb.R[k] - ta.R[k]) / dzds;
   }
   return {g, dg};
 }

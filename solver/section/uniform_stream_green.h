@@ -71,6 +71,20 @@ class UniformStreamGreen {
                                                               const Eigen::Vector2d& b, const Eigen::Vector2d& n,
                                                               bool p_is_midpoint) const;
 
+  /// The wave terms' values at one (p, q): R of each term and Z, log Z of each half, shared by the two panels that meet
+  /// at a node (panel_with below).
+  struct NodeTerms {
+    std::complex<double> R[4];          ///< per term, in the order of terms()
+    std::complex<double> Z[2], logZ[2];  ///< per half (0: k > 0, 1: k < 0)
+  };
+  /// @param[in] p field point @param[in] q node @return the node's terms
+  NodeTerms node_terms(const Eigen::Vector2d& p, const Eigen::Vector2d& q) const;
+  /// panel() from the node terms of its ends (the same result). @param[in] ta, tb node_terms(p, a), node_terms(p, b)
+  std::pair<std::complex<double>, std::complex<double>> panel_with(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                                                                   const Eigen::Vector2d& b, const Eigen::Vector2d& n,
+                                                                   bool p_is_midpoint, const NodeTerms& ta,
+                                                                   const NodeTerms& tb) const;
+
   /// @return the terms (two per half, one per half at W = 0)
   const std::vector<StreamWaveTerm>& terms() const { return terms_; }
   /// @return the radiated waves (4 for |tau| < 1/4, 2 beyond; 2 at W = 0)

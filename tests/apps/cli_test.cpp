@@ -758,6 +758,54 @@ std::vector<std::string> csv_cells(const std::string& line) {
   return cells;
 }
 
+TEST(Cli, SolveByBothDriftMethods) {
+  // drift_method = ["asm", "tau"]: the ASM's outputs in the folder, the tau method's in tau/, both side by side in
+  // drift_methods.csv; at beta = 0 the two are the same strip method, wave for wave
+  const std::string out = ::testing::TempDir() + "/driftstrip_both_methods";
+  std::filesystem::remove_all(out);
+  const std::string path = write_case("both.toml", "froude = [0.2]", "froude = [0.2]\ndrift_deg = [0, 5]\ndrift_method = [\"asm\", \"tau\"]");
+  const RunResult r = run("solve " + path + " -o " + out);
+  ASSERT_EQ(r.status, 0) << r.out;
+  for (const char* f : {"raos.csv", "drift_methods.csv", "tau/raos.csv", "tau/summary.json", "tau/coefficients.csv",
+                        "plots/drift_methods_roll_heading135_fn0.200.svg"})
+    EXPECT_TRUE(std::filesystem::exists(out + "/" + f)) << f;
+  std::ifstream in(out + "/drift_methods.csv");
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line.rfind("method,drift_deg,heading_deg,", 0), 0u) << line;
+  std::set<std::string> at_zero;  // the ASM's beta = 0 rows without their method: the tau method's must be the same rows
+  int asm_rows = 0, tau_rows = 0, compared = 0;
+  while (std::getline(in, line)) {
+    const auto c = csv_cells(line);
+    ASSERT_EQ(c.size(), 13u) << line;
+    (c[0] == "asm" ? asm_rows : tau_rows)++;
+    if (c[1] != "0") continue;
+    const std::string rest = line.substr(line.find(',') + 1);
+    if (c[0] == "asm") {
+      at_zero.insert(rest);
+    } else {
+      EXPECT_TRUE(at_zero.count(rest)) << line;
+      ++compared;
+    }
+  }
+  EXPECT_EQ(asm_rows, tau_rows);
+  EXPECT_GT(compared, 0);
+  std::ifstream summary(out + "/tau/summary.json");
+  std::stringstream ss;
+  ss << summary.rdbuf();
+  EXPECT_NE(ss.str().find("\"drift_method\": \"tau\""), std::string::npos);
+  // a bad method, a repeated one, and the tau method from an offset file are input errors naming the key
+  RunResult bad = run("solve " + write_case("bad_method.toml", "froude = [0.2]", "froude = [0.2]\ndrift_method = \"strip\"") + " -o " + out + "_bad");
+  EXPECT_EQ(bad.status, 2) << bad.out;
+  EXPECT_NE(bad.out.find("drift_method"), std::string::npos) << bad.out;
+  bad = run("solve " + write_case("rep_method.toml", "froude = [0.2]", "froude = [0.2]\ndrift_method = [\"tau\", \"tau\"]") + " -o " + out + "_bad");
+  EXPECT_EQ(bad.status, 2) << bad.out;
+  EXPECT_NE(bad.out.find("repeated"), std::string::npos) << bad.out;
+  bad = run("equilibrium " + write_case("eq_tau.toml", "froude = [0.2]", "froude = [0.2]\ndrift_method = \"tau\"") + " -o " + out + "_eq");
+  EXPECT_EQ(bad.status, 2) << bad.out;
+  EXPECT_NE(bad.out.find("drift_method"), std::string::npos) << bad.out;
+}
+
 TEST(Cli, SectionInACrossFlow) {
   // all nine pairs; the sway-heave coupling the stream makes on a symmetric section changes sign with the stream
   // (mirror symmetry, tests/solver/section/cross_flow_section_test.cpp)
