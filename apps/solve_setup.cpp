@@ -59,6 +59,8 @@ PreparedCase prepare_case(const SolveCase& c, int threads) {
   PreparedCase pc;
   SeakeepingCase& sc = pc.sc;
   sc.drift_deg = c.drift_deg;
+  // the case's first drift method (driftstrip solve runs the others after it)
+  sc.drift_method = !c.drift_method.empty() && c.drift_method.front() == "tau" ? DriftMethod::Tau : DriftMethod::Asm;
   if (!c.offsets_path.empty()) {
     sc.table = parse_offset_table(read_file(c.offsets_path), c.offsets_path);
     const OffsetTable& t = *sc.table;

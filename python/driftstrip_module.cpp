@@ -33,6 +33,7 @@ namespace {
 struct Results {
   SeakeepingResults r;
   std::vector<std::string> warnings;
+  std::string drift_method = "asm";  ///< the drift method that solved it
 };
 
 /// A view of one Eigen member of every ConditionResult as an array (drift, speed, heading, omega, *inner).
@@ -113,10 +114,18 @@ py::dict hydrostatics_dict(const Hydrostatics& h) {
 }
 
 /// Solve a prepared case with the GIL released; Ctrl-C (SIGINT, seen by the main thread) stops it.
-std::shared_ptr<Results> solve_prepared(const app::PreparedCase& pc, int threads, const py::object& progress) {
+std::shared_ptr<Results> solve_prepared(const app::PreparedCase& pc, int threads, const py::object& progress,
+                                        const std::optional<std::string>& drift_method) {
   SeakeepingCase sc = pc.sc;
   sc.threads = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (drift_method) {
+    if (*drift_method != "asm" && *drift_method != "tau")
+      throw InputError("drift_method: expected \"asm\" or \"tau\", got \"" + *drift_method + "\"");
+    sc.drift_method = *drift_method == "tau" ? DriftMethod::Tau : DriftMethod::Asm;
+    if (sc.drift_method == DriftMethod::Tau && !sc.mesh) throw InputError("drift_method: the tau method needs the hull as a mesh");
+  }
   auto out = std::make_shared<Results>();
+  out->drift_method = drift_method_name(sc.drift_method);
   std::atomic<bool> stop{false};
   const std::thread::id main_thread = std::this_thread::get_id();
   PipelineHooks hooks;
@@ -401,6 +410,8 @@ PYBIND11_MODULE(_driftstrip, m) {
       .def_property_readonly("heading_deg", [](const Results& s) { return s.r.heading_deg; })
       .def_property_readonly("omega", [](const Results& s) { return s.r.omega_rad_s; })
       .def_property_readonly("warnings", [](const Results& s) { return s.warnings; })
+      .def_property_readonly("drift_method", [](const Results& s) { return s.drift_method; },
+                             "the drift method that solved it: \"asm\" or \"tau\" (docs/theory.md section 11)")
       .def_property_readonly("solved", [](const Results& s) { return scalars<bool>(s.r, [](const ConditionResult& c) { return c.solved; }); })
       .def_property_readonly("encounter_reversed",
                              [](const Results& s) { return scalars<bool>(s.r, [](const ConditionResult& c) { return c.encounter_reversed; }); })
@@ -477,8 +488,11 @@ PYBIND11_MODULE(_driftstrip, m) {
 
   m.def(
       "solve",
-      [](const std::shared_ptr<app::PreparedCase>& c, int threads, const py::object& progress) { return solve_prepared(*c, threads, progress); },
-      py::arg("case"), py::arg("threads") = 0, py::arg("progress") = py::none(),
+      [](const std::shared_ptr<app::PreparedCase>& c, int threads, const py::object& progress, const std::optional<std::string>& method) {
+        return solve_prepared(*c, threads, progress, method);
+      },
+      py::arg("case"), py::arg("threads") = 0, py::arg("progress") = py::none(), py::arg("drift_method") = py::none(),
       "Solve every wave of a case (threads 0: one per core; results identical for any number). progress(done, total) is called "
-      "after each wave. Ctrl-C stops it (KeyboardInterrupt).");
+      "after each wave. Ctrl-C stops it (KeyboardInterrupt). drift_method: \"asm\" or \"tau\" (docs/theory.md section 11); "
+      "None: the case's first.");
 }

@@ -241,3 +241,23 @@ def test_far_field_mean_forces_at_zero_speed(tmp_path):
     assert np.all(fy[d0, 0, h.index(90.0), :] > 0)
     assert np.all(fx[d0, 0, h.index(180.0), :] < 0)
     assert np.all(np.abs(fy[d0, 0, h.index(180.0), :]) < 1e-9 * np.abs(fx[d0, 0, h.index(180.0), :]))
+
+
+def test_the_tau_drift_method(tmp_path):
+    # drift_method: the case's first method, or the one given to solve; at beta = 0 both are the ordinary strip method
+    text = (open(EXAMPLE).read().replace('"../meshes/sr108.stl"', '"%s"' % os.path.join(SOURCE, "meshes", "sr108.stl"))
+            .replace("stations = 24", "stations = 8").replace("panels = 60", "panels = 20")
+            .replace("drift_deg = [0.0, 5.0, 10.0]", 'drift_deg = [0.0, 5.0]\ndrift_method = ["tau", "asm"]')
+            .replace("count = 48", "count = 4"))
+    p = tmp_path / "tau.toml"
+    p.write_text(text)
+    case = driftstrip.Case.from_toml(str(p))
+    t = driftstrip.solve(case, threads=2)
+    a = driftstrip.solve(case, threads=2, drift_method="asm")
+    assert t.drift_method == "tau" and a.drift_method == "asm"
+    mt, ma = np.asarray(t.motion_hull), np.asarray(a.motion_hull)
+    d0, d5 = list(t.drift_deg).index(0.0), list(t.drift_deg).index(5.0)
+    assert np.array_equal(mt[d0], ma[d0])
+    assert np.max(np.abs(mt[d5] - ma[d5])) > 1e-3 * np.max(np.abs(ma[d5]))
+    with pytest.raises(driftstrip.InputError, match="drift_method"):
+        driftstrip.solve(case, drift_method="strip")
