@@ -100,7 +100,7 @@ int run_equilibrium(const EquilibriumArgs& a) {
     std::vector<std::tuple<double, double, double>> pts;  // beta, Y_hull, N at the case's drift angles
     for (const SeawayMeanForce& f : wave)
       if (f.speed == s && f.lateral) {
-        const double b = drift_angle_rad(res.drifts[f.drift].table);
+        const double b = res.drifts[f.drift].drift_rad();
         pts.emplace_back(b, std::cos(b) * f.sway_n, f.yaw_n_m);
       }
     std::sort(pts.begin(), pts.end());
@@ -155,7 +155,7 @@ int run_equilibrium(const EquilibriumArgs& a) {
       ++refinements;
       for (const SeawayMeanForce& f : seaway_mean_forces(*at_equilibrium[s], sea))
         if (f.lateral) {
-          const double b = drift_angle_rad(at_equilibrium[s]->drifts[f.drift].table);
+          const double b = at_equilibrium[s]->drifts[f.drift].drift_rad();
           pts.emplace_back(b, std::cos(b) * f.sway_n, f.yaw_n_m);
           recent.push_back(pts.back());
         }

@@ -3,6 +3,7 @@
 // writers (tidy CSV, JSON, SVG plots, index.html, WAMIT files; docs/formats.md#solve-outputs).
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <memory>
 #include <thread>
 
@@ -56,10 +57,13 @@ int run_solve(const SolveArgs& a) {
   hooks.cut = [&](const DriftResult& d) {
     for (const auto& n : d.table.notes) fmt::print(stderr, "note: drift {} deg: {}\n", d.drift_deg, n);
     for (const auto& w : d.warnings) fmt::print(stderr, "warning: drift {} deg: {}\n", d.drift_deg, w);
-    if (!c.offsets || method > 0 || d.method == "tau") return;  // the tau method's sections are the cut at 0 deg
+    // the cuts across the track once: the tau method's sections are the cut at 0 deg, which either method writes
+    if (!c.offsets || (d.method == "tau" && d.drift_deg != 0.0)) return;
+    const std::string label = fmt::format("beta = {:g} deg", d.drift_deg);
+    if (std::find(table_labels.begin(), table_labels.end(), label) != table_labels.end()) return;
     write_file_atomic((tmp / fmt::format("offsets/beta_{:g}.off", d.drift_deg)).string(), offset_table_to_text(d.table));
     tables.push_back(d.table);
-    table_labels.push_back(fmt::format("beta = {:g} deg", d.drift_deg));
+    table_labels.push_back(label);
   };
   // one solve per drift method: the first one's results are the folder's, a second one's go to a folder of its own
   std::vector<SeakeepingResults> by_method;
@@ -105,10 +109,15 @@ int run_solve(const SolveArgs& a) {
     other.results = &by_method[m];
     write_tables(by_method[m], other, sub);
     write_roll_damping(by_method[m], pc, c, sub);
+    write_drift_forces(by_method[m], pc, c, sub);
+    if (c.wamit) write_wamit_sets(by_method[m], pc.sc, sub);
     if (!c.seaways.empty()) write_statistics(by_method[m], c, sub);
+    if (c.operability) write_operability(by_method[m], c, scatter, sub, false);
     nlohmann::json s_m = summary_json(c, pc, by_method[m]);
     s_m["drift_method"] = c.drift_method[m];
+    s_m["files"].erase("drift_methods.csv");
     write_file_atomic((sub / "summary.json").string(), s_m.dump(2) + "\n");
+    write_file_atomic((sub / "README.txt").string(), folder_readme(c, s_m));
   }
   if (by_method.size() > 1) {
     std::vector<std::pair<std::string, const SeakeepingResults*>> sets;
@@ -132,6 +141,9 @@ int run_solve(const SolveArgs& a) {
              "solved {} waves ({} overtaken by the ship, {} skipped with |omega_e| < {} rad/s) for {} drift angles; results in {}\n",
              static_cast<long>(res.size()) - res.skipped, res.overtaken, res.skipped, kMinEncounterFrequency, res.drift_deg.size(),
              a.output);
+  if (by_method.size() > 1)
+    fmt::print(stderr, "(those of drift method {}; the others' in {}/<method>/, all of them side by side in drift_methods.csv{})\n",
+               c.drift_method.front(), a.output, a.netcdf.empty() ? "" : "; the NetCDF file holds the first method's");
   return kExitOk;
 }
 

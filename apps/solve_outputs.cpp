@@ -92,7 +92,7 @@ void write_roll_damping(const SeakeepingResults& res, const PreparedCase& pc, co
   const double c44 = res.restoring_matrix_hull(2, 2), m44 = res.mass_matrix_hull(2, 2);
   const std::string model = pc.sc.roll_damping ? pc.sc.roll_damping->name() : "none";
   for (std::size_t d = 0; d < res.drift_deg.size(); ++d) {
-    const double beta = drift_angle_rad(res.drifts[d].table);
+    const double beta = res.drifts[d].drift_rad();
     for (std::size_t s = 0; s < res.speed_m_s.size(); ++s)
       for (std::size_t h = 0; h < res.heading_deg.size(); ++h)
         for (std::size_t w = 0; w < res.omega_rad_s.size(); ++w) {
@@ -121,7 +121,9 @@ std::size_t write_drift_forces(const SeakeepingResults& res, const PreparedCase&
   const double force_scale = rho * g * B * B / L, moment_scale = rho * g * B * B;
   std::size_t rows = 0;
   for (std::size_t d = 0; d < res.drift_deg.size(); ++d) {
-    const double beta = drift_angle_rad(res.drifts[d].table);
+    // the tau method has no mean wave forces yet (theory.md section 11): its drift angles have no rows
+    if (res.drifts[d].method == "tau" && res.drift_deg[d] != 0.0) continue;
+    const double beta = res.drifts[d].drift_rad();
     // the short-wave limit is frequency independent: one row set per speed and heading, at its first solved wave
     std::vector<char> asymptote_written(res.speed_m_s.size() * res.heading_deg.size(), 0);
     for (std::size_t s = 0; s < res.speed_m_s.size(); ++s)
@@ -301,7 +303,7 @@ std::vector<std::pair<std::string, std::string>> write_roll_damping_plots(const 
       h = k;
   std::filesystem::create_directories(dir / "plots");
   for (std::size_t d = 0; d < res.drift_deg.size(); ++d) {
-    const double beta = drift_angle_rad(res.drifts[d].table);
+    const double beta = res.drifts[d].drift_rad();
     for (std::size_t s = 0; s < res.speed_m_s.size(); ++s) {
       std::vector<std::tuple<double, double, RollDampingParts>> rows;
       for (std::size_t w = 0; w < res.omega_rad_s.size(); ++w) {
@@ -443,7 +445,9 @@ nlohmann::json summary_json(const SolveCase& c, const PreparedCase& pc, const Se
       summary["files"]["seaway_roll.csv"] = "the roll damping linearised stochastically in each sea state: the fixed point of the roll "
                                             "velocity's standard deviation, the roll's, the sweeps it took";
   }
-  if (res.size() > 0 && std::any_of(res.data(), res.data() + res.size(), [](const ConditionResult& r) { return r.solved; }))
+  const bool any_asm = std::any_of(res.drifts.begin(), res.drifts.end(), [](const DriftResult& d) { return d.method == "asm"; }) ||
+                       std::any_of(res.drift_deg.begin(), res.drift_deg.end(), [](double b) { return b == 0.0; });
+  if (any_asm && res.size() > 0 && std::any_of(res.data(), res.data() + res.size(), [](const ConditionResult& r) { return r.solved; }))
     summary["files"]["drift_forces.csv"] = "mean second-order wave forces per A^2 by method (beam-sea-far-field, far-field at zero speed, radiated-energy added "
                                            "resistance, short-wave-asymptote; docs/theory.md section 9), travel and hull frames, "
                                            "sigma = F / (rho g A^2 B^2 / L), N / (rho g A^2 B^2)";

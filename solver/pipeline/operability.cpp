@@ -55,7 +55,7 @@ std::vector<LimitingWaveHeight> limiting_wave_heights(const SeakeepingResults& r
   for (double t : periods) spectra.push_back(unit_spectrum(t));
   for (std::size_t d = 0; d < r.drift_deg.size(); ++d) {
     const Eigen::Vector3d& g_t = r.drifts[d].mass_travel.cog_m;
-    const double beta = drift_angle_rad(r.drifts[d].table);
+    const double beta = r.drifts[d].drift_rad();
     for (std::size_t s = 0; s < r.speed_m_s.size(); ++s)
       for (std::size_t h = 0; h < r.heading_deg.size(); ++h) {
         // the transfer functions of the criteria's responses at this condition, once for every period

@@ -5,6 +5,7 @@
 /// holding, per wave, the motions in both frames, the exciting forces and the 3D coefficients, beside the
 /// per-drift cut and the mass and restoring data. The one thing the writers, the plots and later post-
 /// processing (statistics, mean forces, Python) read.
+#include <cmath>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -25,6 +26,8 @@ struct DriftResult {
   Matrix5d restoring_matrix_travel;
   std::vector<std::string> warnings;  ///< e.g. outside the method's range of validity
   std::string method = "asm";         ///< the drift method that solved it ("asm", "tau"; at 0 deg both are the same)
+  /// beta in radians (the table's own for the ASM; the tau method's table is the hull's own cut at 0)
+  double drift_rad() const { return drift_deg * M_PI / 180.0; }
 };
 
 /// Zero-speed natural periods in the hull frame (NaN where a mode has no restoring).

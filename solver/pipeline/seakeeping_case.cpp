@@ -225,15 +225,24 @@ DriftResult solve_tau_drift(const SeakeepingCase& c, SeakeepingResults& res, std
     res.at(d, s, h, w) = tau->solve(beta_deg, 0.0, res.heading_deg[h], res.omega_rad_s[w]);
     if (hooks.progress) hooks.progress(++done, total);
   }
+  long overtaken = 0;
   for (std::size_t k = 0; k < nwaves; ++k) {
     const std::size_t s = k / (nh * nw), h = (k / nw) % nh, w = k % nw;
-    res.skipped += !res.at(d, s, h, w).solved;
+    const ConditionResult& r = res.at(d, s, h, w);
+    if (r.solved) continue;
+    if (r.omega_e_rad_s <= -kMinEncounterFrequency)
+      ++overtaken;  // not solved in a cross-flow yet (tau_strip.h)
+    else
+      ++res.skipped;
   }
+  if (overtaken > 0)
+    dr.warnings.push_back(std::to_string(overtaken) + " waves the ship overtakes are not solved by the tau method yet (their "
+                          "rows are left out)");
   dr.stations = own_cut.table.stations.size();
   dr.section_solves = tau->cross_flow_solves() - before;
-  const Matrix5d m_hull = rigid_body_mass_matrix(c.mass_hull), c_hull = hydrostatic_restoring(c.hydro_hull, c.mass_hull);
-  dr.mass_matrix_travel = travel_to_hull_matrix(m_hull, -beta);  // hull -> travel
-  dr.restoring_matrix_travel = travel_to_hull_matrix(c_hull, -beta);
+  // the travel-frame matrices of the turned mass and waterplane (as the ASM's cut gives them), surge included
+  dr.mass_matrix_travel = rigid_body_mass_matrix(dr.mass_travel);
+  dr.restoring_matrix_travel = hydrostatic_restoring(rotate_hydrostatic_data(c.hydro_hull, -beta), dr.mass_travel);
   if (!c.seaways.empty() && c.roll_damping && c.roll_damping->depends_on_roll_amplitude())
     dr.warnings.push_back("the tau method does not linearise the roll damping in sea states yet: its sea-state statistics use "
                           "the regular-wave roll damping");

@@ -155,7 +155,7 @@ std::vector<SeawayResponse> seaway_statistics(const SeakeepingResults& r, const 
             response({d, s, q, frame == 1, j, -1, {}},
                      [&](const ConditionResult& c) { return frame ? c.motion_hull(j) : c.motion_travel(j); });
         const Eigen::Vector3d& g_t = r.drifts[d].mass_travel.cog_m;
-        const double beta = drift_angle_rad(r.drifts[d].table);
+        const double beta = r.drifts[d].drift_rad();
         for (std::size_t p = 0; p < points.size(); ++p)
           for (int k = 0; k < kPointQuantities; ++k)
             response({d, s, q, true, k, static_cast<int>(p), {}}, [&](const ConditionResult& c) {

@@ -27,14 +27,14 @@ Complex surge_at(const Vector5cd& xi, const Eigen::Vector3d& cog) {
   return xi(index(Mode::Pitch)) * cog.z() - xi(index(Mode::Yaw)) * cog.y();
 }
 
-/// A section in a cross-flow as the strip sum takes it: its pressure potential as the potential, so that the sum's
-/// check a, b = -rho Int psi n dl holds and its U d/dx terms act on the whole pressure (strip.cpp (4)).
-RadiationSolution as_strip_section(const CrossFlowRadiation& c, const BemOptions& bem) {
+/// A section in a cross-flow as the strip sum takes it: its potentials psi and their -rho Int psi n dl as a, b, and
+/// apart from them what the stream's convective pressure adds (StationCrossFlow, strip.h), which has no x-derivative.
+RadiationSolution as_strip_section(const CrossFlowRadiation& c, const BemOptions& bem, StationCrossFlow& cross) {
   RadiationSolution r;
   r.omega_rad_s = c.omega_rad_s;
   r.wave_number_1_m = wave_number(c.omega_rad_s, bem);
   r.panels = c.panels;
-  r.potential = c.pressure_potential;
+  r.potential = c.potential;
   r.normal_velocity.resize(static_cast<Eigen::Index>(c.panels.size()), 3);
   for (std::size_t p = 0; p < c.panels.size(); ++p) {
     const Panel& pn = c.panels[p];
@@ -43,8 +43,12 @@ RadiationSolution as_strip_section(const CrossFlowRadiation& c, const BemOptions
     r.normal_velocity(i, 1) = pn.normal.y();
     r.normal_velocity(i, 2) = (pn.midpoint.x() - bem.roll_axis_m.x()) * pn.normal.y() - (pn.midpoint.y() - bem.roll_axis_m.y()) * pn.normal.x();
   }
-  r.added_mass = c.added_mass;
-  r.damping = c.damping;
+  coefficients_from_potentials(r, bem.rho_kg_m3, r.added_mass, r.damping);
+  const double w = c.omega_rad_s;
+  const Complex iw(0.0, w);
+  cross.convective_t = (w * w) * (c.added_mass - r.added_mass).cast<Complex>() - iw * (c.damping - r.damping).cast<Complex>();
+  cross.diffraction = c.diffraction.front();
+  cross.convective_diffraction = c.convective_diffraction.front();
   return r;
 }
 }  // namespace
@@ -106,26 +110,32 @@ ConditionResult TauStripSolver::solve(double drift_deg, double speed, double hea
     return r;
   }
   const double we = wave.omega_e_rad_s;
+  if (std::abs(std::abs(we * W / g) - 0.25) < 1e-6) {
+    std::ostringstream o;
+    o << "tau = omega_e |W| / g = " << std::abs(we * W / g) << " is at the critical 1/4 of the sections' upstream waves: not solved";
+    r.note = o.str();
+    return r;
+  }
   BemOptions bem = p_.bem;
   bem.roll_axis_m = Eigen::Vector2d::Zero();  // the strips' roll about the origin
   const std::vector<StripStation>& stations = ordinary_.stations();
   std::vector<RadiationSolution> sections(stations.size());
-  std::vector<Eigen::Vector3cd> diffraction(stations.size(), Eigen::Vector3cd::Zero());
+  std::vector<StationCrossFlow> cross(stations.size());
   const CrossFlowIncidentWave incident{wave.wave_number_1_m, std::sin(chi_hull), omega};
   for (std::size_t k = 0; k < stations.size(); ++k) {
     const CrossFlowRadiation c = solve_cross_flow_radiation(stations[k].geometry, we, W, bem, {incident});
-    if (!c.added_mass.allFinite() || !c.damping.allFinite() || !c.diffraction.front().allFinite())
+    if (!c.added_mass.allFinite() || !c.damping.allFinite() || !c.diffraction.front().allFinite() ||
+        !c.convective_diffraction.front().allFinite())
       throw std::runtime_error("non-finite section coefficients at stage 'section in a cross-flow', station x = " +
                                std::to_string(stations[k].x_m) + " m, omega_e = " + std::to_string(we) + " rad/s");
-    sections[k] = as_strip_section(c, bem);
-    diffraction[k] = c.diffraction.front();
+    sections[k] = as_strip_section(c, bem, cross[k]);
     ++cross_flow_solves_;
   }
   StripOptions so;
   static_cast<Fluid&>(so) = p_.bem;
   so.transom_terms = p_.transom_terms;
   so.symmetrize_section_coefficients = false;  // the stream makes the sections' a_jk != a_kj (theory.md section 11)
-  const StripCondition strip = strip_condition_with_diffraction(*strip_hull_, sections, wave, diffraction, so);
+  const StripCondition strip = strip_condition_in_cross_flow(*strip_hull_, sections, wave, cross, so);
   const StripCoefficients& coef = strip.coefficients;
   const WaveExcitation& exc = strip.excitation;
 

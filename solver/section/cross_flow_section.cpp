@@ -253,10 +253,14 @@ CrossFlowRadiation solve_cross_flow_radiation(const SectionGeometry& g, double o
       for (int k = 0; k < 3; ++k) T(k, j) -= pressure(p, j) * nk(p, k) * panels[p].length;
   r.pressure_potential = pressure.leftCols(3).conjugate();
   for (int q = 0; q < nw_in; ++q) {
-    Eigen::Vector3cd d = Eigen::Vector3cd::Zero();
+    Eigen::Vector3cd d = Eigen::Vector3cd::Zero(), dc = Eigen::Vector3cd::Zero();
     for (int p = 0; p < N; ++p)
-      for (int k = 0; k < 3; ++k) d(k) += pressure(p, 3 + q) * nk(p, k) * panels[p].length;
+      for (int k = 0; k < 3; ++k) {
+        d(k) += phi(p, 3 + q) * nk(p, k) * panels[p].length;
+        dc(k) += (pressure(p, 3 + q) - phi(p, 3 + q)) * nk(p, k) * panels[p].length;
+      }
     r.diffraction.push_back(d.conjugate());
+    r.convective_diffraction.push_back(dc.conjugate());
   }
   r.added_mass = opt.rho_kg_m3 * T.real();
   r.damping = opt.rho_kg_m3 * omega * T.imag();

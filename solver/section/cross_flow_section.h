@@ -49,10 +49,12 @@ struct CrossFlowRadiation {
   /// phi_j + (W / (i omega)) d(phi_j)/dy at the panel midpoints (API): the potential whose -rho (i omega) times is the
   /// pressure, so that a, b = the section_bem relation a = rho Re T, b = -rho omega Im T with T = -int psi n ds.
   Eigen::Matrix<std::complex<double>, Eigen::Dynamic, 3> pressure_potential;
-  /// Per incident wave: D_b = int n_b (phi_7 + (W / (i omega)) d(phi_7)/dy) ds (API, per unit wave amplitude; b = sway,
-  /// heave, roll about the roll axis), the diffraction potential phi_7 solved in the stream with d(phi_7)/dn =
-  /// -d(phi_0)/dn: what strip.cpp's STF diffraction D_b is, without Haskind's shortcut (which needs the reversed stream).
+  /// Per incident wave: D_b = int n_b phi_7 ds (API, per unit wave amplitude; b = sway, heave, roll about the roll axis),
+  /// the diffraction potential phi_7 solved in the stream with d(phi_7)/dn = -d(phi_0)/dn: what strip.cpp's STF
+  /// diffraction D_b is, without Haskind's shortcut (which would need the reversed stream and Tuck's theorem) ...
   std::vector<Eigen::Vector3cd> diffraction;
+  /// ... and the part of its convective pressure, int n_b (W / (i omega)) d(phi_7)/dy ds (strip.h StationCrossFlow).
+  std::vector<Eigen::Vector3cd> convective_diffraction;
   std::vector<StreamWave> waves;  ///< the waves the section radiates (their wave numbers and sides)
   /// Per wave n (row, as `waves`) and mode j (column): the far-field potential phi -> C e^{k z} e^{-i side k y} of that wave
   /// per unit velocity amplitude (API convention; side the half of the spectrum, StreamWaveTerm::side),

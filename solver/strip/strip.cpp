@@ -106,6 +106,7 @@ struct PreparedSection {
   Eigen::Matrix3d roll_shift = Eigen::Matrix3d::Identity();
   const std::vector<Panel>* panels = nullptr;
   const struct StationContour* contour = nullptr;  ///< the station's wetted contour segments
+  const StationCrossFlow* cross_flow = nullptr;     ///< what a steady cross-flow adds (strip_condition_in_cross_flow)
 };
 
 /// The straight segments of a station's wetted contour (all pieces), for the sectional Froude-Krylov
@@ -452,6 +453,14 @@ StripCoefficients coefficients_of(const PreparedHull& hull, double speed_m_s) {
       for (Mode k : kAllModes)
         t3(index(j), index(k)) += (*hull.weights)[i] * potential_factor(j, s.x_m, -u, w) * potential_factor(k, s.x_m, u, w) *
                                   s.t(base_mode(j), base_mode(k));
+    if (s.cross_flow) {
+      // the convective pressure W d/dy: weight w_j(x) of the force, c_k(x; U) of the potential (theory.md section 11)
+      const Eigen::Matrix3cd tc = s.roll_shift.cast<Complex>() * s.cross_flow->convective_t * s.roll_shift.transpose().cast<Complex>();
+      for (Mode j : kAllModes)
+        for (Mode k : kAllModes)
+          t3(index(j), index(k)) +=
+              (*hull.weights)[i] * normal_weight(j, s.x_m) * potential_factor(k, s.x_m, u, w) * tc(base_mode(j), base_mode(k));
+    }
   }
   if (hull.transom) {
     // STF transom terms: (U/(i omega_e)) w_j(x_A) c_k(x_A; U) t^A (derivation (4)).
@@ -483,10 +492,8 @@ void section_wave_forces(const PreparedSection& s, double k, double cos_chi, dou
 }
 
 /// strip_excitation on prepared sections. @param[in] hull prepared sections @param[in] wave incident wave
-/// @param[in] opt options @param[in] given_d null: STF's Haskind form from the potentials; else per sorted station the
-/// diffraction integral D_b at the station without its longitudinal phase, roll about the section's roll axis
-WaveExcitation excitation_of(const PreparedHull& hull, const WaveCondition& wave, const StripOptions& opt,
-                             const std::vector<Eigen::Vector3cd>* given_d = nullptr) {
+/// @param[in] opt options (the stations' cross_flow, when set, gives their own D_b in place of STF's Haskind form)
+WaveExcitation excitation_of(const PreparedHull& hull, const WaveCondition& wave, const StripOptions& opt) {
   if (!(wave.omega_e_rad_s > 0)) throw std::invalid_argument("strip_excitation: omega_e must be > 0");
   if (std::abs(hull.omega_e_rad_s - wave.omega_e_rad_s) > 1e-9 * wave.omega_e_rad_s)
     throw std::invalid_argument("strip_excitation: sections solved at another frequency than omega_e");
@@ -503,7 +510,12 @@ WaveExcitation excitation_of(const PreparedHull& hull, const WaveCondition& wave
     if (s.empty) continue;
     Eigen::Vector3cd fk, d;
     section_wave_forces(s, k, cos_chi, sin_chi, w0, rho, g, fk, d);
-    if (given_d) d = std::exp(Complex(0.0, -k * s.x_m * cos_chi)) * (s.roll_shift.cast<Complex>() * (*given_d)[i]);
+    Eigen::Vector3cd d_conv = Eigen::Vector3cd::Zero();
+    if (s.cross_flow) {
+      const Complex phase = std::exp(Complex(0.0, -k * s.x_m * cos_chi));
+      d = phase * (s.roll_shift.cast<Complex>() * s.cross_flow->diffraction);
+      d_conv = phase * (s.roll_shift.cast<Complex>() * s.cross_flow->convective_diffraction);
+    }
     if (i == 0) d_aft = d;
     for (Mode j : kAllModes) {
       const int b = base_mode(j);
@@ -511,6 +523,8 @@ WaveExcitation excitation_of(const PreparedHull& hull, const WaveCondition& wave
       // rho (i omega_e w_j + U mu_j) D_b = rho i omega_e c_j(x; -U) D_b
       out.diffraction(index(j)) +=
           (*hull.weights)[i] * rho * (kI * we * normal_weight(j, s.x_m) + u * normal_weight_slope(j)) * d(b);
+      // the convective pressure of phi_7 (W d/dy, no x-derivative): rho i omega_e w_j D_conv
+      if (s.cross_flow) out.diffraction(index(j)) += (*hull.weights)[i] * rho * kI * we * normal_weight(j, s.x_m) * d_conv(b);
     }
   }
   if (hull.transom) {
@@ -568,16 +582,14 @@ StripCondition strip_condition(const StripHull& hull, const std::vector<Radiatio
   return {coefficients_of(prepared, wave.speed_m_s), excitation_of(prepared, wave, opt)};
 }
 
-StripCondition strip_condition_with_diffraction(const StripHull& hull, const std::vector<RadiationSolution>& sections,
-                                               const WaveCondition& wave, const std::vector<Eigen::Vector3cd>& diffraction,
-                                               const StripOptions& opt) {
+StripCondition strip_condition_in_cross_flow(const StripHull& hull, const std::vector<RadiationSolution>& sections,
+                                             const WaveCondition& wave, const std::vector<StationCrossFlow>& cross_flow,
+                                             const StripOptions& opt) {
   const StripHull::Impl& h = hull.impl();
-  if (diffraction.size() != h.stations.size())
-    throw std::invalid_argument("strip: one diffraction integral per station is needed");
-  std::vector<Eigen::Vector3cd> sorted(h.order.size());
-  for (std::size_t i = 0; i < h.order.size(); ++i) sorted[i] = diffraction[h.order[i]];
-  const PreparedHull prepared = prepare(h, sections, opt);
-  return {coefficients_of(prepared, wave.speed_m_s), excitation_of(prepared, wave, opt, &sorted)};
+  if (cross_flow.size() != h.stations.size()) throw std::invalid_argument("strip: one cross-flow part per station is needed");
+  PreparedHull prepared = prepare(h, sections, opt);
+  for (std::size_t i = 0; i < h.order.size(); ++i) prepared.sections[i].cross_flow = &cross_flow[h.order[i]];
+  return {coefficients_of(prepared, wave.speed_m_s), excitation_of(prepared, wave, opt)};
 }
 
 SectionalExcitation sectional_excitation(const SectionGeometry& geometry, const RadiationSolution& solution, const WaveCondition& wave,

@@ -138,16 +138,29 @@ class StripHull {
 StripCondition strip_condition(const StripHull& hull, const std::vector<RadiationSolution>& sections, const WaveCondition& wave,
                                const StripOptions& opt = {});
 
-/// strip_condition with each station's diffraction integral given, D_b = Int_c n_b phi_7 dl (per unit wave amplitude,
-/// API convention, at the station without its phase e^{-i k x cos chi}, b = sway, heave, roll about the section
-/// solution's roll axis), instead of STF's Haskind form from the radiation potentials: for sections solved in the
-/// incident wave itself (a section in a cross-flow, cross_flow_section.h, where Haskind's form would need the
-/// reversed stream). Froude-Krylov, the U d/dx terms and the transom term as strip_condition.
-/// @param[in] hull stations @param[in] sections their radiation solutions at wave.omega_e_rad_s
-/// @param[in] wave incident wave @param[in] diffraction D_b per station, in the stations' order @param[in] opt options
-StripCondition strip_condition_with_diffraction(const StripHull& hull, const std::vector<RadiationSolution>& sections,
-                                               const WaveCondition& wave, const std::vector<Eigen::Vector3cd>& diffraction,
-                                               const StripOptions& opt = {});
+/// What a steady cross-flow W along a station's y adds to the still-water strip sum (docs/theory.md section 11): the
+/// pressure -rho (i omega_e - U d/dx + W d/dy) phi has a term W d/dy that acts on the section's own potentials only,
+/// with no x-derivative, so it enters with the force's weight w_j(x) and the potential's factor c_k(x; U), not through
+/// STF's integration by parts in x. Roll about the section solution's roll axis.
+struct StationCrossFlow {
+  /// t of the convective pressure: omega_e^2 a - i omega_e b of -rho Int (W / (i omega_e)) d(psi_c)/dy n_b dl
+  Eigen::Matrix3cd convective_t = Eigen::Matrix3cd::Zero();
+  /// D_b = Int_c n_b phi_7 dl of the diffraction potential solved at the station (per unit wave amplitude, API
+  /// convention, without the station's phase e^{-i k x cos chi}), in place of STF's Haskind form
+  Eigen::Vector3cd diffraction = Eigen::Vector3cd::Zero();
+  /// Int_c n_b (W / (i omega_e)) d(phi_7)/dy dl, its convective pressure's part
+  Eigen::Vector3cd convective_diffraction = Eigen::Vector3cd::Zero();
+};
+
+/// strip_condition for sections solved in a steady cross-flow (cross_flow_section.h): `sections` hold the potentials
+/// psi (their a, b those of -rho Int psi n dl), `cross_flow` per station what the stream adds. Froude-Krylov, the
+/// U d/dx terms and the transom term as strip_condition; the diffraction from the stations' own D_b.
+/// @param[in] hull stations @param[in] sections radiation solutions at wave.omega_e_rad_s
+/// @param[in] wave incident wave (speed: along the hull) @param[in] cross_flow one per station, in the stations' order
+/// @param[in] opt options (symmetrize_section_coefficients should be false: the stream makes a_jk != a_kj)
+StripCondition strip_condition_in_cross_flow(const StripHull& hull, const std::vector<RadiationSolution>& sections,
+                                             const WaveCondition& wave, const std::vector<StationCrossFlow>& cross_flow,
+                                             const StripOptions& opt = {});
 
 // ---- lower-level pieces, exposed for tests --------------------------------------------------
 

@@ -773,23 +773,35 @@ TEST(Cli, SolveByBothDriftMethods) {
   std::string line;
   std::getline(in, line);
   EXPECT_EQ(line.rfind("method,drift_deg,heading_deg,", 0), 0u) << line;
-  std::set<std::string> at_zero;  // the ASM's beta = 0 rows without their method: the tau method's must be the same rows
-  int asm_rows = 0, tau_rows = 0, compared = 0;
+  // the tau method's rows at beta = 5 are its own (not the ASM's), as many as the ASM's
+  std::set<std::string> asm_rows;
+  std::vector<std::string> tau_rows;
   while (std::getline(in, line)) {
     const auto c = csv_cells(line);
     ASSERT_EQ(c.size(), 13u) << line;
-    (c[0] == "asm" ? asm_rows : tau_rows)++;
-    if (c[1] != "0") continue;
-    const std::string rest = line.substr(line.find(',') + 1);
+    if (c[1] != "5") continue;
     if (c[0] == "asm") {
-      at_zero.insert(rest);
+      asm_rows.insert(line.substr(4));
     } else {
-      EXPECT_TRUE(at_zero.count(rest)) << line;
-      ++compared;
+      tau_rows.push_back(line.substr(4));
     }
   }
-  EXPECT_EQ(asm_rows, tau_rows);
-  EXPECT_GT(compared, 0);
+  EXPECT_EQ(asm_rows.size(), tau_rows.size());
+  int same = 0;
+  for (const std::string& r : tau_rows) same += asm_rows.count(r) > 0;
+  EXPECT_LT(same, static_cast<int>(tau_rows.size()) / 2) << "the tau method's beta = 5 rows look like the ASM's";
+  // no mean wave forces by the tau method: its folder's drift_forces.csv has no beta = 5 rows, the ASM's has
+  auto rows_at_5 = [](const std::string& file) {
+    std::ifstream f(file);
+    std::string l;
+    int n = 0;
+    std::getline(f, l);
+    while (std::getline(f, l)) n += l.rfind("5,", 0) == 0;
+    return n;
+  };
+  EXPECT_GT(rows_at_5(out + "/drift_forces.csv"), 0);
+  EXPECT_EQ(rows_at_5(out + "/tau/drift_forces.csv"), 0);
+  EXPECT_TRUE(std::filesystem::exists(out + "/tau/README.txt"));
   std::ifstream summary(out + "/tau/summary.json");
   std::stringstream ss;
   ss << summary.rdbuf();

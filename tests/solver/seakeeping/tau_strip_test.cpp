@@ -48,17 +48,17 @@ TauStripSolver tau_solver() {
   return TauStripSolver(std::move(own));
 }
 
-TEST(TauStrip, WithoutCrossFlowItIsTheOrdinaryStripMethod) {
-  // beta = 0: the ordinary strip method on the same cut, wave for wave; at zero speed a drift angle only turns the
-  // waves (chi + beta in hull axes), and the travel-frame motions are the hull-frame ones turned by -beta
+TEST(TauStrip, AtZeroSpeedTheDriftOnlyTurnsTheWaves) {
+  // no cross-flow at U = 0: the hull's own sections in the wave at chi + beta (hull axes), the ordinary strip method's
+  // answer there, and the travel-frame motions the hull-frame ones turned by -beta (at beta = 0 the method is the
+  // ordinary strip method by construction: TauStripSolver::solve)
   SeakeepingProblem own = make_problem(sr108().sc, 0.0);
   own.frequency_grid = 0;
   SeakeepingSolver ordinary(own);
   TauStripSolver tau(own);
   const double U = 0.15 * std::sqrt(9.81 * 175);
+  (void)U;
   for (double chi : {180.0, 90.0, 135.0}) {
-    const ConditionResult o = ordinary.solve(U, chi, omega_of(1.0)), t = tau.solve(0.0, U, chi, omega_of(1.0));
-    for (int j = 0; j < 5; ++j) EXPECT_EQ(o.motion_hull(j), t.motion_hull(j)) << "chi " << chi << " mode " << j;
     const ConditionResult o0 = ordinary.solve(0.0, chi + 5.0, omega_of(1.0)), t0 = tau.solve(5.0, 0.0, chi, omega_of(1.0));
     for (int j = 0; j < 5; ++j) EXPECT_EQ(o0.motion_hull(j), t0.motion_hull(j)) << "chi " << chi << " mode " << j;
     // the surge of G the rotations give (pitch z_G - yaw y_G, hull axes), in travel axes for the way back
@@ -70,6 +70,27 @@ TEST(TauStrip, WithoutCrossFlowItIsTheOrdinaryStripMethod) {
     EXPECT_LT((back - t0.motion_hull).norm(), 1e-12 * t0.motion_hull.norm());
   }
   EXPECT_EQ(tau.cross_flow_solves(), 0);
+}
+
+TEST(TauStrip, TheHullMovesAcrossTheWavesAtItsDriftVelocity) {
+  // beam seas relative to the track: the ship's velocity has no component along the waves, so omega_e = omega, which
+  // holds in hull axes only with the lateral velocity U sin(beta) to port that the cross-flow W = -U sin(beta) is
+  // the water's counterpart of (a flipped sign would give omega + k U sin 2 beta); head seas: omega + k U
+  TauStripSolver tau = tau_solver();
+  const double U = 0.275 * std::sqrt(9.81 * 175), w = omega_of(1.0), k = w * w / 9.81;
+  EXPECT_NEAR(tau.solve(10.0, U, 90.0, w).omega_e_rad_s, w, 1e-12 * w);
+  EXPECT_NEAR(tau.solve(10.0, U, 180.0, w).omega_e_rad_s, w + k * U, 1e-12 * w);
+}
+
+TEST(TauStrip, TheCriticalTauIsLeftUnsolvedWithANote) {
+  // omega_e |W| / g = 1/4 exactly: the wave is reported unsolved, the run goes on
+  TauStripSolver tau = tau_solver();
+  const double U = 0.275 * std::sqrt(9.81 * 175), beta = 10.0, W = U * std::sin(beta * M_PI / 180.0);
+  // head seas: omega_e = omega + omega^2 U / g = g / (4 W)
+  const double we = 9.81 / (4 * W), w = (-1.0 + std::sqrt(1.0 + 4.0 * U * we / 9.81)) / (2.0 * U / 9.81);
+  const ConditionResult r = tau.solve(beta, U, 180.0, w);
+  EXPECT_FALSE(r.solved);
+  EXPECT_NE(r.note.find("critical"), std::string::npos) << r.note;
 }
 
 TEST(TauStrip, MirrorSymmetryBetaChiAgainstMinusBetaMinusChi) {

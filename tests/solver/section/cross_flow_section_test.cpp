@@ -139,6 +139,24 @@ TEST(CrossFlowSection, DiffractionInStillWaterIsSectionBems) {
     }
 }
 
+TEST(CrossFlowSection, DiffractionInAStreamMirrors) {
+  // the symmetric section in the stream W and the wave at sin chi is the mirror image of the one in -W at -sin chi: the
+  // sway and roll integrals change sign, heave's does not, both for phi_7 and for its convective pressure
+  BemOptions o;
+  o.roll_axis_m = Vector2d(0.0, -0.4);
+  const SectionGeometry g = ship_section(1.2, 1.0, 0.3, 8);
+  const double omega_e = 1.7, omega0 = 1.3, k = omega0 * omega0 / o.g_m_s2;
+  for (double W : {0.4, 1.3}) {
+    const CrossFlowRadiation f = solve_cross_flow_radiation(g, omega_e, W, o, {{k, 0.6, omega0}});
+    const CrossFlowRadiation r = solve_cross_flow_radiation(g, omega_e, -W, o, {{k, -0.6, omega0}});
+    const Eigen::Vector3cd s(-1.0, 1.0, -1.0);
+    EXPECT_LT((r.diffraction.front() - s.cwiseProduct(f.diffraction.front())).norm(), 1e-9 * f.diffraction.front().norm());
+    EXPECT_LT((r.convective_diffraction.front() - s.cwiseProduct(f.convective_diffraction.front())).norm(),
+              1e-9 * f.convective_diffraction.front().norm());
+    EXPECT_GT(f.convective_diffraction.front().norm(), 1e-3 * f.diffraction.front().norm()) << "the stream's pressure counts";
+  }
+}
+
 TEST(CrossFlowSection, DirectDiffractionTendsToHaskindsForm) {
   // an oblique wave (k != omega_e^2 / g, as in a strip): STF's Haskind form D_b = -omega_0 int psi_b (i n_z + n_y sin chi)
   // e^{k z - i k y sin chi} ds and the direct solve agree as the panels are refined (the same continuous problem);
