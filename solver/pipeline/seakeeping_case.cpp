@@ -2,6 +2,7 @@
 #include "solver/pipeline/seakeeping_case.h"
 
 #include <algorithm>
+#include <functional>
 #include <exception>
 #include <thread>
 #include <mutex>
@@ -172,6 +173,56 @@ SeawayLinearisation linearise_roll_in_seaway(SeakeepingSolver& solver, const Sea
 }
 
 namespace {
+/// Solve the waves k in [0, n) of one drift angle on `threads` threads, each index once (each writes its own slot, so
+/// the results are the same for any number of threads); the first exception stops the others and is rethrown, the
+/// cancel hook is polled before each wave and the progress hook told after each one solved.
+/// @param[in] make_worker called once on each thread: the function that solves wave k there (true: solved, false: left
+/// for the caller to solve afterwards on its thread)
+void solve_waves_on_threads(std::size_t n, int threads, const PipelineHooks& hooks, long& done, long total,
+                            const std::function<std::function<bool(std::size_t)>()>& make_worker) {
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> stop{false};
+  std::mutex report;
+  std::exception_ptr failure;
+  auto work = [&] {
+    const std::function<bool(std::size_t)> solve = make_worker();
+    for (std::size_t k; !stop && (k = next.fetch_add(1)) < n;) {
+      try {
+        if (hooks.cancel && hooks.cancel()) {
+          stop = true;
+          break;
+        }
+        if (!solve(k)) continue;
+        std::lock_guard<std::mutex> lock(report);
+        if (hooks.progress) hooks.progress(++done, total);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(report);
+        if (!failure) failure = std::current_exception();
+        stop = true;
+      }
+    }
+  };
+  {
+    std::vector<std::thread> pool;
+    for (int t = 1; t < std::max(1, threads); ++t) pool.emplace_back(work);
+    work();
+    for (auto& th : pool) th.join();
+  }
+  if (failure) std::rethrow_exception(failure);
+}
+
+/// The sea states' copies of drift angle d's waves as solved in regular waves (those of headings a sea does not weigh
+/// stay so, and so do all of a drift angle whose roll damping is not linearised there), made on first use.
+void seed_seaway_waves(const SeakeepingCase& c, SeakeepingResults& res, std::size_t d) {
+  if (res.seaway_solutions.empty()) {
+    res.seaway_solutions.resize(c.seaways.size());
+    for (auto& sol : res.seaway_solutions) sol.waves.resize(res.size());
+  }
+  const std::size_t first = res.index(d, 0, 0, 0), count = res.speed_m_s.size() * res.heading_deg.size() * res.omega_rad_s.size();
+  for (auto& sol : res.seaway_solutions)
+    std::copy(res.data() + first, res.data() + first + count, sol.waves.begin() + static_cast<std::ptrdiff_t>(first));
+}
+
 /// The waves of drift angle d by the tau strip method (docs/theory.md section 11) into res, on the case's threads (the
 /// waves with a cross-flow; those at zero speed, the ordinary strip method's, on this thread afterwards), and its
 /// DriftResult. @param[in] own_cut the hull's own sections @param[in,out] tau the solver (made on first use)
@@ -188,36 +239,14 @@ DriftResult solve_tau_drift(const SeakeepingCase& c, SeakeepingResults& res, std
   if (hooks.cut) hooks.cut(dr);
   const long before = tau->cross_flow_solves();
   const std::size_t ns = res.speed_m_s.size(), nh = res.heading_deg.size(), nw = res.omega_rad_s.size(), nwaves = ns * nh * nw;
-  std::atomic<std::size_t> next{0};
-  std::atomic<bool> stop{false};
-  std::mutex report;
-  std::exception_ptr failure;
-  auto work = [&] {
-    for (std::size_t k; !stop && (k = next.fetch_add(1)) < nwaves;) {
+  solve_waves_on_threads(nwaves, c.threads, hooks, done, total, [&]() -> std::function<bool(std::size_t)> {
+    return [&](std::size_t k) {
       const std::size_t s = k / (nh * nw), h = (k / nw) % nh, w = k % nw;
-      if (res.speed_m_s[s] == 0.0) continue;  // the ordinary strip method's solver is not for several threads
-      try {
-        if (hooks.cancel && hooks.cancel()) {
-          stop = true;
-          break;
-        }
-        res.at(d, s, h, w) = tau->solve(beta_deg, res.speed_m_s[s], res.heading_deg[h], res.omega_rad_s[w]);
-        std::lock_guard<std::mutex> lock(report);
-        if (hooks.progress) hooks.progress(++done, total);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(report);
-        if (!failure) failure = std::current_exception();
-        stop = true;
-      }
-    }
-  };
-  {
-    std::vector<std::thread> pool;
-    for (int t = 1; t < std::max(1, c.threads); ++t) pool.emplace_back(work);
-    work();
-    for (auto& th : pool) th.join();
-  }
-  if (failure) std::rethrow_exception(failure);
+      if (res.speed_m_s[s] == 0.0) return false;  // the ordinary strip method's solver is not for several threads
+      res.at(d, s, h, w) = tau->solve(beta_deg, res.speed_m_s[s], res.heading_deg[h], res.omega_rad_s[w]);
+      return true;
+    };
+  });
   if (hooks.cancel && hooks.cancel()) throw Cancelled();
   for (std::size_t k = 0; k < nwaves; ++k) {
     const std::size_t s = k / (nh * nw), h = (k / nw) % nh, w = k % nw;
@@ -289,15 +318,7 @@ SeakeepingResults solve_case(const SeakeepingCase& c, const PipelineHooks& hooks
   for (std::size_t d = 0; d < res.drift_deg.size(); ++d) {
     if (c.drift_method == DriftMethod::Tau && res.drift_deg[d] != 0.0) {
       res.drifts.push_back(solve_tau_drift(c, res, d, *own_cut, tau, hooks, done, total));
-      if (!res.seaway_solutions.empty() || (!c.seaways.empty() && c.roll_damping && c.roll_damping->depends_on_roll_amplitude())) {
-        if (res.seaway_solutions.empty()) {
-          res.seaway_solutions.resize(c.seaways.size());
-          for (auto& sol : res.seaway_solutions) sol.waves.resize(res.size());
-        }
-        const std::size_t first = res.index(d, 0, 0, 0), count = res.speed_m_s.size() * res.heading_deg.size() * res.omega_rad_s.size();
-        for (auto& sol : res.seaway_solutions)
-          std::copy(res.data() + first, res.data() + first + count, sol.waves.begin() + static_cast<std::ptrdiff_t>(first));
-      }
+      if (!c.seaways.empty() && c.roll_damping && c.roll_damping->depends_on_roll_amplitude()) seed_seaway_waves(c, res, d);
       continue;
     }
     SeakeepingProblem p = own_cut && res.drift_deg[d] == 0.0 ? *own_cut : make_problem(c, res.drift_deg[d]);
@@ -340,41 +361,19 @@ SeakeepingResults solve_case(const SeakeepingCase& c, const PipelineHooks& hooks
     // cached nor on the grid is solved afterwards on this thread.
     const std::size_t ns = res.speed_m_s.size(), nh = res.heading_deg.size(), nw = res.omega_rad_s.size(), nwaves = ns * nh * nw;
     std::vector<char> pending(nwaves, 0);
-    std::atomic<std::size_t> next{0};
-    std::atomic<bool> stop{false};
-    std::mutex report;
-    std::exception_ptr failure;
-    auto work = [&] {
-      std::vector<RadiationSolution> scratch;
-      for (std::size_t k; !stop && (k = next.fetch_add(1)) < nwaves;) {
-        try {
-          if (hooks.cancel && hooks.cancel()) {
-            stop = true;
-            break;
-          }
-          const std::size_t s = k / (nh * nw), h = (k / nw) % nh, w = k % nw;
-          std::optional<ConditionResult> r = solver.solve_concurrently(res.speed_m_s[s], res.heading_deg[h], res.omega_rad_s[w], scratch);
-          if (!r) {
-            pending[k] = 1;
-            continue;
-          }
-          res.at(d, s, h, w) = std::move(*r);
-          std::lock_guard<std::mutex> lock(report);
-          if (hooks.progress) hooks.progress(++done, total);
-        } catch (...) {
-          std::lock_guard<std::mutex> lock(report);
-          if (!failure) failure = std::current_exception();
-          stop = true;
+    solve_waves_on_threads(nwaves, c.threads, hooks, done, total, [&]() -> std::function<bool(std::size_t)> {
+      auto scratch = std::make_shared<std::vector<RadiationSolution>>();  // this thread's interpolated sections
+      return [&, scratch](std::size_t k) {
+        const std::size_t s = k / (nh * nw), h = (k / nw) % nh, w = k % nw;
+        std::optional<ConditionResult> r = solver.solve_concurrently(res.speed_m_s[s], res.heading_deg[h], res.omega_rad_s[w], *scratch);
+        if (!r) {
+          pending[k] = 1;
+          return false;
         }
-      }
-    };
-    {
-      std::vector<std::thread> pool;
-      for (int t = 1; t < std::max(1, c.threads); ++t) pool.emplace_back(work);
-      work();
-      for (auto& th : pool) th.join();
-    }
-    if (failure) std::rethrow_exception(failure);
+        res.at(d, s, h, w) = std::move(*r);
+        return true;
+      };
+    });
     check_cancel();
     for (std::size_t k = 0; k < nwaves; ++k)
       if (pending[k]) {
@@ -391,14 +390,7 @@ SeakeepingResults solve_case(const SeakeepingCase& c, const PipelineHooks& hooks
         }
     // Sea states: an amplitude-dependent roll damping linearised stochastically in each (docs/theory.md section 8).
     if (!c.seaways.empty() && c.roll_damping && c.roll_damping->depends_on_roll_amplitude()) {
-      if (res.seaway_solutions.empty()) {
-        res.seaway_solutions.resize(c.seaways.size());
-        for (auto& sol : res.seaway_solutions) sol.waves.resize(res.size());
-      }
-      // this drift angle's waves as solved in regular waves (those of headings the sea does not weigh stay so)
-      const std::size_t first = res.index(d, 0, 0, 0), count = res.speed_m_s.size() * res.heading_deg.size() * res.omega_rad_s.size();
-      for (auto& sol : res.seaway_solutions)
-        std::copy(res.data() + first, res.data() + first + count, sol.waves.begin() + static_cast<std::ptrdiff_t>(first));
+      seed_seaway_waves(c, res, d);
       for (std::size_t q = 0; q < c.seaways.size(); ++q) {
         const std::vector<double> weights = seaway_heading_weights(res.heading_deg, c.seaways[q]);
         for (std::size_t s = 0; s < res.speed_m_s.size(); ++s) {

@@ -211,18 +211,25 @@ StripCoefficients SeakeepingSolver::coefficients(double omega_e, double speed, b
   return strip_coefficients(stations_, direct ? cache_.at(omega_e) : sections_at(omega_e), speed, so);
 }
 
-RollDampingContext SeakeepingSolver::roll_damping_context(const StripCoefficients& coef, double omega_e, double speed) const {
+RollDampingContext hull_roll_context(double omega_e, double speed, double drift_rad, const Matrix5d& mass_hull,
+                                     const Matrix5d& restoring_hull, const Matrix5d& added_mass_hull, const Matrix5d& damping_hull,
+                                     const std::vector<StripStation>* stations) {
   const int roll = index(Mode::Roll);
   RollDampingContext ctx;
   ctx.omega_e_rad_s = omega_e;
   ctx.speed_m_s = speed;
-  ctx.drift_rad = drift_rad_;
-  ctx.c44_n_m = restoring_hull_(roll, roll);
-  ctx.m44_kg_m2 = mass_hull_(roll, roll);
-  ctx.a44_kg_m2 = travel_to_hull_matrix(coef.added_mass, drift_rad_)(roll, roll);
-  ctx.b44_potential_n_m_s = travel_to_hull_matrix(coef.damping, drift_rad_)(roll, roll);
-  ctx.stations = &stations_;
+  ctx.drift_rad = drift_rad;
+  ctx.c44_n_m = restoring_hull(roll, roll);
+  ctx.m44_kg_m2 = mass_hull(roll, roll);
+  ctx.a44_kg_m2 = added_mass_hull(roll, roll);
+  ctx.b44_potential_n_m_s = damping_hull(roll, roll);
+  ctx.stations = stations;
   return ctx;
+}
+
+RollDampingContext SeakeepingSolver::roll_damping_context(const StripCoefficients& coef, double omega_e, double speed) const {
+  return hull_roll_context(omega_e, speed, drift_rad_, mass_hull_, restoring_hull_, travel_to_hull_matrix(coef.added_mass, drift_rad_),
+                           travel_to_hull_matrix(coef.damping, drift_rad_), &stations_);
 }
 
 ConditionResult SeakeepingSolver::solve(double speed, double heading_deg, double omega) {
@@ -244,6 +251,18 @@ std::optional<ConditionResult> SeakeepingSolver::solve_concurrently(double speed
   });
   if (missing) return std::nullopt;
   return r;
+}
+
+Matrix5d hull_roll_damping_matrix(const RollDampingModel* model, const RollDampingContext& ctx, ConditionResult& r) {
+  const int roll = index(Mode::Roll);
+  Matrix5d b = Matrix5d::Zero();
+  if (model) {
+    r.roll_damping_parts = model->parts(ctx);
+    b(roll, roll) = r.roll_damping_parts.total();
+  }
+  r.added_roll_damping = b(roll, roll);
+  ++r.roll_iterations;
+  return b;
 }
 
 MotionResponse motions_with_roll_amplitude(const RollDampingModel* model, const RollAmplitudeRule& rule, double wave_amp,
@@ -329,14 +348,7 @@ ConditionResult SeakeepingSolver::solve_on(double speed, double heading_deg, dou
   // the motions with the model evaluated at roll amplitude phi (hull-frame B44 turned into travel axes)
   auto motions_at = [&](double phi) {
     ctx.roll_amplitude_rad = phi;
-    Matrix5d b_add_h = Matrix5d::Zero();
-    if (p_.roll_damping) {
-      r.roll_damping_parts = p_.roll_damping->parts(ctx);
-      b_add_h(roll, roll) = r.roll_damping_parts.total();
-    }
-    r.added_roll_damping = b_add_h(roll, roll);
-    const Matrix5d b_add = travel_to_hull_matrix(b_add_h, -beta);  // hull -> travel: T B T^T
-    ++r.roll_iterations;
+    const Matrix5d b_add = travel_to_hull_matrix(hull_roll_damping_matrix(p_.roll_damping.get(), ctx, r), -beta);  // hull -> travel: T B T^T
     return solve_motions(mass_, coef.added_mass, coef.damping + b_add, restoring_, exc.total, solved_wave);
   };
   // regular waves of amplitude A: A itself, or steepness H / lambda times lambda / 2

@@ -173,6 +173,18 @@ class SeakeepingSolver {
   int threads_ = 1;  ///< the threads of later single-frequency sweeps (precompute's, or set_threads)
 };
 
+/// What a roll-damping model sees of a ship at one encounter frequency and speed (roll_damping.h), from hull-frame
+/// matrices: roll restoring, inertia, the strips' added inertia and potential damping.
+/// @param[in] mass_hull, restoring_hull, added_mass_hull, damping_hull 5x5, hull axes @param[in] stations the sections
+RollDampingContext hull_roll_context(double omega_e_rad_s, double speed_m_s, double drift_rad, const Matrix5d& mass_hull,
+                                     const Matrix5d& restoring_hull, const Matrix5d& added_mass_hull, const Matrix5d& damping_hull,
+                                     const std::vector<StripStation>* stations);
+
+/// The hull-frame additional roll damping of a model at ctx (its roll amplitude set), recorded in r (roll_damping_parts,
+/// added_roll_damping, one more roll iteration): the 5x5 with it on the roll diagonal (zero without a model).
+/// @param[in] model may be null @param[in] ctx what the model sees @param[in,out] r the wave's result
+Matrix5d hull_roll_damping_matrix(const RollDampingModel* model, const RollDampingContext& ctx, ConditionResult& r);
+
 /// The amplitude of a regular wave of wave number k under the rule: its amplitude, or its steepness H / lambda times
 /// lambda / 2, or 0 (none given).
 inline double regular_wave_amplitude(const RollAmplitudeRule& rule, double k) {

@@ -141,24 +141,10 @@ ConditionResult TauStripSolver::solve(double drift_deg, double speed, double hea
 
   // the roll damping model on the hull's own roll (hull axes are the equations' axes here)
   const int roll = index(Mode::Roll);
-  RollDampingContext ctx;
-  ctx.omega_e_rad_s = we;
-  ctx.speed_m_s = speed;
-  ctx.drift_rad = beta;
-  ctx.c44_n_m = restoring_(roll, roll);
-  ctx.m44_kg_m2 = mass_(roll, roll);
-  ctx.a44_kg_m2 = coef.added_mass(roll, roll);
-  ctx.b44_potential_n_m_s = coef.damping(roll, roll);
-  ctx.stations = &stations;
+  RollDampingContext ctx = hull_roll_context(we, speed, beta, mass_, restoring_, coef.added_mass, coef.damping, &stations);
   auto motions_at = [&](double phi) {
     ctx.roll_amplitude_rad = phi;
-    Matrix5d b_add = Matrix5d::Zero();
-    if (p_.roll_damping) {
-      r.roll_damping_parts = p_.roll_damping->parts(ctx);
-      b_add(roll, roll) = r.roll_damping_parts.total();
-    }
-    r.added_roll_damping = b_add(roll, roll);
-    ++r.roll_iterations;
+    const Matrix5d b_add = hull_roll_damping_matrix(p_.roll_damping.get(), ctx, r);
     return solve_motions(mass_, coef.added_mass, coef.damping + b_add, restoring_, exc.total, wave);
   };
   const double wave_amp = regular_wave_amplitude(p_.roll_amplitude, wave.wave_number_1_m);

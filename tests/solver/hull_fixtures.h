@@ -58,6 +58,17 @@ inline std::vector<StripStation> wigley_hull(double length_m, double beam_m, dou
   return st;
 }
 
+/// Semicircle of radius R, n panels with uniform angular spacing (no cosine clustering), starboard -> keel -> port, the
+/// waterline ends on z = 0 exactly, the points from the angles (semicircle_section below mirrors a half instead).
+inline SectionGeometry uniform_semicircle(double R, int n) {
+  SectionContour c;
+  for (int i = 0; i <= n; ++i) {
+    const double th = M_PI + M_PI * i / n;
+    c.points.emplace_back(R * std::cos(th), (i == 0 || i == n) ? 0.0 : R * std::sin(th));
+  }
+  return {{c}};
+}
+
 /// Rectangle B x T, uniform panels: `per_side` on each side, 2*per_side on the bottom.
 inline SectionGeometry box_section(double beam_m, double draft_m, int per_side) {
   std::vector<Eigen::Vector2d> half;

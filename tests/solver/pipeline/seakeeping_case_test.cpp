@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "solver/pipeline/seakeeping_case.h"
+#include "tests/solver/pipeline/sr108_test_case.h"
 #include "solver/pipeline/seaway_statistics.h"
 #include "solver/motions/ikeda_roll_damping.h"
 #include "geometry/hydrostatics.h"
@@ -16,24 +17,9 @@ namespace {
 constexpr double kDeg = M_PI / 180.0;
 
 struct Sr108 {
-  SeakeepingCase sc;
-  MassProperties mass;
-  double zw = 9.5;
-  Sr108() {
-    sc.mesh = load_mesh(std::string(DRIFTSTRIP_SOURCE_DIR) + "/meshes/sr108.stl").mesh;
-    const Hydrostatics h = compute_hydrostatics(*sc.mesh, zw);
-    // Mass data of the VERES input of the S-175 (meshes/README.md): KG 9.55 m, kxx 8.331 m, kyy = kzz 42 m.
-    mass.mass_kg = 1025 * h.volume_m3;
-    mass.cog_m = Eigen::Vector3d(h.center_of_buoyancy_m.x(), 0, 9.55 - zw);
-    mass.inertia_about_cog_kg_m2 =
-        mass.mass_kg * Eigen::Vector3d(8.331 * 8.331, 42.0 * 42.0, 42.0 * 42.0).asDiagonal().toDenseMatrix();
-    sc.waterline_z_m = zw;
-    sc.mass_hull = mass;
-    sc.sections.stations = 16;
-    sc.sections.panels = 30;
-    sc.lpp_m = 175;
-    sc.roll_damping = std::make_shared<FractionOfCriticalRollDamping>(0.05);
-  }
+  SeakeepingCase sc = test::sr108_test_case();
+  MassProperties mass = sc.mass_hull;
+  double zw = sc.waterline_z_m;
   SeakeepingSolver solver(double beta_deg, int frequency_grid = 40) const {
     SeakeepingProblem p = make_problem(sc, beta_deg);
     p.frequency_grid = frequency_grid;

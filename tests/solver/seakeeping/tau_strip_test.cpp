@@ -8,31 +8,14 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "geometry/hydrostatics.h"
-#include "geometry/mesh_io.h"
 #include "solver/pipeline/seakeeping_case.h"
+#include "tests/solver/pipeline/sr108_test_case.h"
 
 namespace driftstrip {
 namespace {
 
 struct Sr108 {
-  SeakeepingCase sc;
-  Sr108() {
-    sc.mesh = load_mesh(std::string(DRIFTSTRIP_SOURCE_DIR) + "/meshes/sr108.stl").mesh;
-    const double zw = 9.5;
-    const Hydrostatics h = compute_hydrostatics(*sc.mesh, zw);
-    MassProperties mass;
-    mass.mass_kg = 1025 * h.volume_m3;
-    mass.cog_m = Eigen::Vector3d(h.center_of_buoyancy_m.x(), 0, 9.55 - zw);
-    mass.inertia_about_cog_kg_m2 =
-        mass.mass_kg * Eigen::Vector3d(8.331 * 8.331, 42.0 * 42.0, 42.0 * 42.0).asDiagonal().toDenseMatrix();
-    sc.waterline_z_m = zw;
-    sc.mass_hull = mass;
-    sc.sections.stations = 16;
-    sc.sections.panels = 30;
-    sc.lpp_m = 175;
-    sc.roll_damping = std::make_shared<FractionOfCriticalRollDamping>(0.05);
-  }
+  SeakeepingCase sc = test::sr108_test_case();
 };
 const Sr108& sr108() {
   static const Sr108 s;

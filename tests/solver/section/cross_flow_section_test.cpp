@@ -5,6 +5,8 @@
 // the far field together.
 #include "solver/section/cross_flow_section.h"
 
+#include "tests/solver/hull_fixtures.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -17,14 +19,7 @@ using cd = std::complex<double>;
 using Eigen::Vector2d;
 constexpr double kPi = 3.14159265358979323846;
 
-SectionGeometry semicircle(double R, int n) {
-  SectionContour c;
-  for (int i = 0; i <= n; ++i) {
-    const double th = kPi + kPi * i / n;
-    c.points.emplace_back(R * std::cos(th), (i == 0 || i == n) ? 0.0 : R * std::sin(th));
-  }
-  return {{c}};
-}
+SectionGeometry semicircle(double R, int n) { return test::uniform_semicircle(R, n); }
 
 /// A ship-like section: half beam b, draught T, bilge radius r, n panels per straight part and per bilge; optionally
 /// tilted (asymmetric) by moving the port waterline point out by `flare`.

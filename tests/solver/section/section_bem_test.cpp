@@ -17,6 +17,8 @@
 #include "solver/section/section_bem.h"
 
 #include <Eigen/Eigenvalues>
+#include "tests/solver/hull_fixtures.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -36,14 +38,7 @@ constexpr double kPi = 3.14159265358979323846;
 // Geometry helpers
 
 /// Semicircle of radius R, n panels with uniform angular spacing (no cosine clustering), starboard -> keel -> port.
-SectionGeometry semicircle(double R, int n) {
-  SectionContour c;
-  for (int i = 0; i <= n; ++i) {
-    const double th = kPi + kPi * i / n;
-    c.points.emplace_back(R * std::cos(th), (i == 0 || i == n) ? 0.0 : R * std::sin(th));
-  }
-  return {{c}};
-}
+SectionGeometry semicircle(double R, int n) { return test::uniform_semicircle(R, n); }
 
 /// Polygon through `corners` with n[e] panels on edge e, clustered towards both corners of the edge by a
 /// cosine law (corner refinement for the corner singularities).
