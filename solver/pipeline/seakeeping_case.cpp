@@ -254,19 +254,11 @@ DriftResult solve_tau_drift(const SeakeepingCase& c, SeakeepingResults& res, std
     res.at(d, s, h, w) = tau->solve(beta_deg, 0.0, res.heading_deg[h], res.omega_rad_s[w]);
     if (hooks.progress) hooks.progress(++done, total);
   }
-  long overtaken = 0;
   for (std::size_t k = 0; k < nwaves; ++k) {
     const std::size_t s = k / (nh * nw), h = (k / nw) % nh, w = k % nw;
-    const ConditionResult& r = res.at(d, s, h, w);
-    if (r.solved) continue;
-    if (r.omega_e_rad_s <= -kMinEncounterFrequency)
-      ++overtaken;  // not solved in a cross-flow yet (tau_strip.h)
-    else
-      ++res.skipped;
+    res.skipped += !res.at(d, s, h, w).solved;
+    res.overtaken += res.at(d, s, h, w).encounter_reversed;
   }
-  if (overtaken > 0)
-    dr.warnings.push_back(std::to_string(overtaken) + " waves the ship overtakes are not solved by the tau method yet (their "
-                          "rows are left out)");
   dr.stations = own_cut.table.stations.size();
   dr.section_solves = tau->cross_flow_solves() - before;
   // the travel-frame matrices of the turned mass and waterplane (as the ASM's cut gives them), surge included

@@ -100,14 +100,22 @@ ConditionResult TauStripSolver::solve(double drift_deg, double speed, double hea
   r.omega_e_rad_s = wave.omega_e_rad_s;
   r.wave_number_1_m = wave.wave_number_1_m;
   r.wavelength_over_lpp = p_.lpp_m > 0 ? 2 * M_PI / wave.wave_number_1_m / p_.lpp_m : 0.0;
-  if (!(wave.omega_e_rad_s >= kMinEncounterFrequency)) {
+  if (!(std::abs(wave.omega_e_rad_s) >= kMinEncounterFrequency)) {
     std::ostringstream o;
-    if (wave.omega_e_rad_s <= -kMinEncounterFrequency)
-      o << "the ship overtakes this wave (omega_e " << wave.omega_e_rad_s << " rad/s): not solved in a cross-flow yet";
-    else
-      o << "encounter frequency " << wave.omega_e_rad_s << " rad/s is near zero (the wave keeps pace with the ship): skipped";
+    o << "encounter frequency " << wave.omega_e_rad_s << " rad/s is near zero (the wave keeps pace with the ship): skipped";
     r.note = o.str();
     return r;
+  }
+  // A wave the ship overtakes (omega_e < 0) is solved as the conjugate problem at |omega_e|, as SeakeepingSolver does
+  // (docs/theory.md section 5): the stream's free-surface operator (i omega_e + W d/dy)^2 conjugates with the time
+  // factor into the one at |omega_e| in the same stream, so the sections are those at |omega_e|, and the wave becomes the
+  // one at chi_h + pi with -omega; the motions are reported conjugated at |omega_e| (encounter_reversed).
+  r.encounter_reversed = wave.omega_e_rad_s < 0;
+  if (r.encounter_reversed) {
+    wave.omega_e_rad_s = -wave.omega_e_rad_s;
+    wave.omega_rad_s = -wave.omega_rad_s;
+    wave.heading_rad += M_PI;
+    r.omega_e_rad_s = wave.omega_e_rad_s;
   }
   const double we = wave.omega_e_rad_s;
   if (std::abs(std::abs(we * W / g) - 0.25) < 1e-6) {
@@ -121,7 +129,7 @@ ConditionResult TauStripSolver::solve(double drift_deg, double speed, double hea
   const std::vector<StripStation>& stations = ordinary_.stations();
   std::vector<RadiationSolution> sections(stations.size());
   std::vector<StationCrossFlow> cross(stations.size());
-  const CrossFlowIncidentWave incident{wave.wave_number_1_m, std::sin(chi_hull), omega};
+  const CrossFlowIncidentWave incident{wave.wave_number_1_m, std::sin(wave.heading_rad), wave.omega_rad_s};
   for (std::size_t k = 0; k < stations.size(); ++k) {
     const CrossFlowRadiation c = solve_cross_flow_radiation(stations[k].geometry, we, W, bem, {incident});
     if (!c.added_mass.allFinite() || !c.damping.allFinite() || !c.diffraction.front().allFinite() ||

@@ -24,7 +24,8 @@ class TauStripSolver {
 
   /// One wave. Where the cross-flow vanishes (beta = 0 or U = 0) this is the ordinary strip method itself
   /// (SeakeepingSolver on the same cut, the waves turned into hull axes), so beta = 0 reproduces it exactly.
-  /// Waves the ship overtakes (omega_e < 0) are not solved in a cross-flow yet: returned unsolved with a note.
+  /// Waves the ship overtakes (omega_e < 0) are solved as the conjugate problem at |omega_e| (encounter_reversed), as
+  /// SeakeepingSolver does.
   /// Safe to call from several threads at once for waves with a cross-flow (U sin(beta) != 0); the others use the
   /// ordinary solver's cache, one thread at a time.
   /// @param[in] drift_deg beta @param[in] speed_m_s U @param[in] heading_deg chi relative to the direction of travel

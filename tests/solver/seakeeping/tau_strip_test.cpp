@@ -65,6 +65,23 @@ TEST(TauStrip, TheHullMovesAcrossTheWavesAtItsDriftVelocity) {
   EXPECT_NEAR(tau.solve(10.0, U, 180.0, w).omega_e_rad_s, w + k * U, 1e-12 * w);
 }
 
+TEST(TauStrip, OvertakenWavesAreTheConjugateProblemAtTheAbsoluteEncounterFrequency) {
+  // following and quartering seas with U cos chi > c: solved as the conjugate problem at |omega_e|. The Froude-Krylov
+  // force does not depend on the speed, so the overtaken wave's, conjugated back, equals the zero-speed one of the same
+  // wave (the ordinary strip method at chi + beta) to round-off; wrong if the heading flip or the conjugation were
+  TauStripSolver tau = tau_solver();
+  const double U = 8.0;
+  for (double chi : {0.0, 30.0, 330.0})
+    for (double w : {1.5, 1.9}) {
+      const ConditionResult r = tau.solve(5.0, U, chi, w), z = tau.solve(5.0, 0.0, chi, w);
+      ASSERT_TRUE(r.solved && z.solved) << r.note;
+      ASSERT_TRUE(r.encounter_reversed) << "chi " << chi << " omega " << w;
+      EXPECT_GT(r.omega_e_rad_s, 0.0);
+      EXPECT_LT((r.froude_krylov_travel.conjugate() - z.froude_krylov_travel).norm(), 1e-9 * z.froude_krylov_travel.norm())
+          << "chi " << chi << " omega " << w;
+    }
+}
+
 TEST(TauStrip, TheCriticalTauIsLeftUnsolvedWithANote) {
   // omega_e |W| / g = 1/4 exactly: the wave is reported unsolved, the run goes on
   TauStripSolver tau = tau_solver();
