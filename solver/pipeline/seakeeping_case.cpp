@@ -185,7 +185,15 @@ void solve_waves_on_threads(std::size_t n, int threads, const PipelineHooks& hoo
   std::mutex report;
   std::exception_ptr failure;
   auto work = [&] {
-    const std::function<bool(std::size_t)> solve = make_worker();
+    std::function<bool(std::size_t)> solve;
+    try {
+      solve = make_worker();
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(report);
+      if (!failure) failure = std::current_exception();
+      stop = true;
+      return;
+    }
     for (std::size_t k; !stop && (k = next.fetch_add(1)) < n;) {
       try {
         if (hooks.cancel && hooks.cancel()) {
@@ -257,7 +265,7 @@ DriftResult solve_tau_drift(const SeakeepingCase& c, SeakeepingResults& res, std
   for (std::size_t k = 0; k < nwaves; ++k) {
     const std::size_t s = k / (nh * nw), h = (k / nw) % nh, w = k % nw;
     res.skipped += !res.at(d, s, h, w).solved;
-    res.overtaken += res.at(d, s, h, w).encounter_reversed;
+    res.overtaken += res.at(d, s, h, w).solved && res.at(d, s, h, w).encounter_reversed;
   }
   dr.stations = own_cut.table.stations.size();
   dr.section_solves = tau->cross_flow_solves() - before;
@@ -378,7 +386,7 @@ SeakeepingResults solve_case(const SeakeepingCase& c, const PipelineHooks& hooks
       for (std::size_t h = 0; h < nh; ++h)
         for (std::size_t w = 0; w < nw; ++w) {
           res.skipped += !res.at(d, s, h, w).solved;
-          res.overtaken += res.at(d, s, h, w).encounter_reversed;
+          res.overtaken += res.at(d, s, h, w).solved && res.at(d, s, h, w).encounter_reversed;
         }
     // Sea states: an amplitude-dependent roll damping linearised stochastically in each (docs/theory.md section 8).
     if (!c.seaways.empty() && c.roll_damping && c.roll_damping->depends_on_roll_amplitude()) {

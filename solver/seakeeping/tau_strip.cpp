@@ -110,6 +110,13 @@ ConditionResult TauStripSolver::solve(double drift_deg, double speed, double hea
   // (docs/theory.md section 5): the stream's free-surface operator (i omega_e + W d/dy)^2 conjugates with the time
   // factor into the one at |omega_e| in the same stream, so the sections are those at |omega_e|, and the wave becomes the
   // one at chi_h + pi with -omega; the motions are reported conjugated at |omega_e| (encounter_reversed).
+  if (std::abs(std::abs(wave.omega_e_rad_s * W / g) - 0.25) < 1e-6) {
+    std::ostringstream o;
+    o << "tau = |omega_e W| / g = " << std::abs(wave.omega_e_rad_s * W / g)
+      << " is at the critical 1/4 of the sections' upstream waves: not solved";
+    r.note = o.str();
+    return r;
+  }
   r.encounter_reversed = wave.omega_e_rad_s < 0;
   if (r.encounter_reversed) {
     wave.omega_e_rad_s = -wave.omega_e_rad_s;
@@ -118,12 +125,6 @@ ConditionResult TauStripSolver::solve(double drift_deg, double speed, double hea
     r.omega_e_rad_s = wave.omega_e_rad_s;
   }
   const double we = wave.omega_e_rad_s;
-  if (std::abs(std::abs(we * W / g) - 0.25) < 1e-6) {
-    std::ostringstream o;
-    o << "tau = omega_e |W| / g = " << std::abs(we * W / g) << " is at the critical 1/4 of the sections' upstream waves: not solved";
-    r.note = o.str();
-    return r;
-  }
   BemOptions bem = p_.bem;
   bem.roll_axis_m = Eigen::Vector2d::Zero();  // the strips' roll about the origin
   const std::vector<StripStation>& stations = ordinary_.stations();

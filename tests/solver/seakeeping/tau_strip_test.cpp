@@ -82,6 +82,44 @@ TEST(TauStrip, OvertakenWavesAreTheConjugateProblemAtTheAbsoluteEncounterFrequen
     }
 }
 
+TEST(TauStrip, OvertakenWavesUseTheSectionsAtTheAbsoluteEncounterFrequencyInTheSameStream) {
+  // the conjugate problem is solved in the same cross-flow W (not -W): an overtaken wave and a beam-sea wave of the
+  // same |omega_e| (chi = 90: omega_e = omega) at the same drift and speed share their sections, so their 3D added mass
+  // and damping agree to round-off (in -W the sway-heave pair changed sign, a review measured 0.38)
+  TauStripSolver tau = tau_solver();
+  const double U = 8.0, beta = 5.0;
+  for (double chi : {0.0, 30.0})
+    for (double w : {1.5, 1.9}) {
+      const ConditionResult r = tau.solve(beta, U, chi, w);
+      ASSERT_TRUE(r.solved && r.encounter_reversed);
+      const ConditionResult b = tau.solve(beta, U, 90.0, r.omega_e_rad_s);
+      ASSERT_TRUE(b.solved && !b.encounter_reversed);
+      EXPECT_LT((r.added_mass - b.added_mass).cwiseAbs().maxCoeff(), 1e-12 * b.added_mass.cwiseAbs().maxCoeff());
+      EXPECT_LT((r.damping - b.damping).cwiseAbs().maxCoeff(), 1e-12 * b.damping.cwiseAbs().maxCoeff());
+    }
+}
+
+TEST(TauStrip, OvertakenWavesTendToTheOrdinaryStripMethodsAsBetaVanishes) {
+  // the incident wave of the conjugate problem (heading + pi, -omega) through the sections' diffraction: at beta = 1e-4
+  // deg the overtaken waves' motions are the ordinary strip method's to the two discretisations' difference (direct
+  // diffraction and interior points below the waterline against Haskind's form and points on it), measured below
+  // 1e-2 of the largest response on these short waves (measured 4.1e-3); a wrong incident wave gave 2.5 (a review's mutants)
+  TauStripSolver tau = tau_solver();
+  SeakeepingProblem own = make_problem(sr108().sc, 0.0);
+  own.frequency_grid = 0;
+  SeakeepingSolver ordinary(std::move(own));
+  const double U = 8.0;
+  double worst = 0;
+  for (double chi : {0.0, 30.0, 330.0})
+    for (double w : {1.5, 1.9}) {
+      const ConditionResult o = ordinary.solve(U, chi, w), t = tau.solve(1e-4, U, chi, w);
+      ASSERT_TRUE(o.encounter_reversed && t.encounter_reversed);
+      worst = std::max(worst, (o.motion_hull - t.motion_hull).cwiseAbs().maxCoeff() / scale_of(o.motion_hull));
+    }
+  std::printf("[ measured ] overtaken waves, beta 1e-4 deg against the ordinary strip method: %.2e\n", worst);
+  EXPECT_LT(worst, 1e-2);
+}
+
 TEST(TauStrip, TheCriticalTauIsLeftUnsolvedWithANote) {
   // omega_e |W| / g = 1/4 exactly: the wave is reported unsolved, the run goes on
   TauStripSolver tau = tau_solver();
