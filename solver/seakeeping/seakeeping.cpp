@@ -253,6 +253,18 @@ std::optional<ConditionResult> SeakeepingSolver::solve_concurrently(double speed
   return r;
 }
 
+bool wave_columns(const WaveCondition& wave, double lpp_m, ConditionResult& r) {
+  r.omega_rad_s = wave.omega_rad_s;
+  r.omega_e_rad_s = wave.omega_e_rad_s;
+  r.wave_number_1_m = wave.wave_number_1_m;
+  r.wavelength_over_lpp = lpp_m > 0 ? 2 * M_PI / wave.wave_number_1_m / lpp_m : 0.0;
+  if (std::abs(wave.omega_e_rad_s) >= kMinEncounterFrequency) return true;
+  std::ostringstream o;
+  o << "encounter frequency " << wave.omega_e_rad_s << " rad/s is near zero (the wave keeps pace with the ship): skipped";
+  r.note = o.str();
+  return false;
+}
+
 Matrix5d hull_roll_damping_matrix(const RollDampingModel* model, const RollDampingContext& ctx, ConditionResult& r) {
   const int roll = index(Mode::Roll);
   Matrix5d b = Matrix5d::Zero();
@@ -304,16 +316,7 @@ ConditionResult SeakeepingSolver::solve_on(double speed, double heading_deg, dou
   r.speed_m_s = speed;
   r.froude = p_.lpp_m > 0 ? speed / std::sqrt(p_.bem.g_m_s2 * p_.lpp_m) : 0.0;
   const WaveCondition wave = make_wave_condition(omega, speed, heading_deg * M_PI / 180.0, p_.bem.g_m_s2);
-  r.omega_rad_s = omega;
-  r.omega_e_rad_s = wave.omega_e_rad_s;
-  r.wave_number_1_m = wave.wave_number_1_m;
-  r.wavelength_over_lpp = p_.lpp_m > 0 ? 2 * M_PI / wave.wave_number_1_m / p_.lpp_m : 0.0;
-  if (!(std::abs(wave.omega_e_rad_s) >= kMinEncounterFrequency)) {
-    std::ostringstream o;
-    o << "encounter frequency " << wave.omega_e_rad_s << " rad/s is near zero (the wave keeps pace with the ship): skipped";
-    r.note = o.str();
-    return r;
-  }
+  if (!wave_columns(wave, p_.lpp_m, r)) return r;
   // The ship overtakes the waves (U cos chi > c, following and quartering seas): omega_e < 0. The problem
   // with time factor e^{i omega_e t} is the complex conjugate of one at |omega_e|: the section potentials
   // at -|omega_e| are the conjugates of those at |omega_e| (the radiation condition conjugates with the

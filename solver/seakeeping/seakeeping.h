@@ -185,6 +185,10 @@ RollDampingContext hull_roll_context(double omega_e_rad_s, double speed_m_s, dou
 /// @param[in] model may be null @param[in] ctx what the model sees @param[in,out] r the wave's result
 Matrix5d hull_roll_damping_matrix(const RollDampingModel* model, const RollDampingContext& ctx, ConditionResult& r);
 
+/// The wave's columns of a result (omega, omega_e, k, lambda / L). @param[in] wave its condition @param[in] lpp_m for
+/// lambda / L (0: none) @param[out] r the result @return false, with the note, when |omega_e| < kMinEncounterFrequency
+bool wave_columns(const WaveCondition& wave, double lpp_m, ConditionResult& r);
+
 /// The amplitude of a regular wave of wave number k under the rule: its amplitude, or its steepness H / lambda times
 /// lambda / 2, or 0 (none given).
 inline double regular_wave_amplitude(const RollAmplitudeRule& rule, double k) {

@@ -96,16 +96,7 @@ ConditionResult TauStripSolver::solve(double drift_deg, double speed, double hea
   // velocity's, omega - k U cos chi (encounter_frequency_hull)
   WaveCondition wave = make_wave_condition(omega, u, chi_hull, g);
   wave.omega_e_rad_s = encounter_frequency_hull(omega, wave.wave_number_1_m, u, -W, chi_hull);
-  r.omega_rad_s = omega;
-  r.omega_e_rad_s = wave.omega_e_rad_s;
-  r.wave_number_1_m = wave.wave_number_1_m;
-  r.wavelength_over_lpp = p_.lpp_m > 0 ? 2 * M_PI / wave.wave_number_1_m / p_.lpp_m : 0.0;
-  if (!(std::abs(wave.omega_e_rad_s) >= kMinEncounterFrequency)) {
-    std::ostringstream o;
-    o << "encounter frequency " << wave.omega_e_rad_s << " rad/s is near zero (the wave keeps pace with the ship): skipped";
-    r.note = o.str();
-    return r;
-  }
+  if (!wave_columns(wave, p_.lpp_m, r)) return r;
   // A wave the ship overtakes (omega_e < 0) is solved as the conjugate problem at |omega_e|, as SeakeepingSolver does
   // (docs/theory.md section 5): the stream's free-surface operator (i omega_e + W d/dy)^2 conjugates with the time
   // factor into the one at |omega_e| in the same stream, so the sections are those at |omega_e|, and the wave becomes the
