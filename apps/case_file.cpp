@@ -354,7 +354,7 @@ SolveCase parse_case(const std::string& text, const std::string& path, bool chec
     Section s(table_of("conditions"), "conditions", path, &c.key_lines);
     if (!s.present())
       throw InputError(path + ": missing table [conditions] with froude (or speed_kn), heading_deg and wave lengths");
-    s.set_hint("froude, speed_kn, drift_deg, drift_method, heading_deg, wavelength_over_lpp, omega_rad_s, auto_frequencies");
+    s.set_hint("froude, speed_kn, drift_deg, drift_method, tau_pressure, heading_deg, wavelength_over_lpp, omega_rad_s, auto_frequencies");
     if (auto v = s.boolean("auto_frequencies")) c.auto_frequencies = *v;
     const auto fr = s.numbers("froude"), kn = s.numbers("speed_kn");
     if (fr.has_value() == kn.has_value()) s.fail("froude", "give exactly one of froude = [...] and speed_kn = [...]");
@@ -365,6 +365,12 @@ SolveCase parse_case(const std::string& text, const std::string& path, bool chec
     for (double v : c.speed_kn)
       if (v < 0 || v > 100) s.fail("speed_kn", "speeds must lie from 0 to 100 kn");
     if (auto v = s.numbers("drift_deg")) c.drift_deg = *v;
+    if (auto v = s.string("tau_pressure")) {
+      if (*v != "tuck" && *v != "direct")
+        s.fail("tau_pressure", "expected \"tuck\" (the stream's convective pressure by Tuck's theorem, as STF's speed terms) or "
+                               "\"direct\" (integrated on the body; docs/theory.md section 11)");
+      c.tau_pressure = *v;
+    }
     if (const toml::node* m = s.node("drift_method")) {
       // "asm" | "tau" | ["asm", "tau"]
       std::vector<std::string> methods;

@@ -97,6 +97,8 @@ struct SolveCase {
   /// The drift methods to solve the case by ("asm", "tau"; docs/formats.md#case-file): the first one's results are the
   /// main outputs, a second one's go to a folder of its own beside a comparison of the two.
   std::vector<std::string> drift_method{"asm"};
+  /// The tau method's convective pressure: "tuck" (Tuck's theorem, as STF's speed terms) or "direct" (theory.md §11).
+  std::string tau_pressure = "tuck";
   std::vector<double> heading_deg{180.0};
   std::vector<double> wavelength_over_lpp;  ///< either these ...
   std::vector<double> omega_rad_s;          ///< ... or these

@@ -35,6 +35,7 @@ struct SectionArgs {
   std::vector<double> excitation_heading;
   std::string excitation_output;
   double cross_flow = 0.0;
+  std::string convective = "tuck";
 };
 
 SectionGeometry build_geometry(const SectionArgs& a, std::string& what) {
@@ -93,6 +94,8 @@ int run_section(const SectionArgs& a) {
   opt.roll_axis_m = Eigen::Vector2d(axis.x(), axis.y());
   opt.remove_irregular_frequencies = !a.no_removal;
   if (!std::isfinite(a.cross_flow)) throw InputError("--cross-flow-m-s must be a finite speed");
+  if (a.convective != "tuck" && a.convective != "direct")
+    throw InputError("--convective-pressure must be tuck (Tuck's theorem, as STF's speed terms) or direct");
   if (a.cross_flow != 0.0 && !a.excitation_heading.empty())
     throw InputError("--excitation-heading is not available with --cross-flow-m-s (the section in a cross-flow has its "
                      "radiation problem only so far); run the two separately");
@@ -110,14 +113,16 @@ int run_section(const SectionArgs& a) {
   x << "omega_rad_s,heading_deg,mode,froude_krylov_re,froude_krylov_im,diffraction_re,diffraction_im,amplitude,phase_deg\n";
   if (a.cross_flow != 0.0)
     fmt::print(stderr, "note: in a steady cross-flow of {} m/s along +y (the water's velocity past the section), Neumann-Kelvin "
-               "linearisation about the uniform stream, pressure with its convective term; docs/theory.md section 11\n", a.cross_flow);
+               "linearisation about the uniform stream, the pressure's convective term {}; docs/theory.md section 11\n", a.cross_flow,
+               a.convective == "tuck" ? "in Tuck's form (as STF's speed terms)" : "integrated directly");
   bool noted_upstream = false;
   for (double w : a.omega) {
     RadiationSolution r;
     if (a.cross_flow != 0.0) {
       CrossFlowRadiation c;
       try {
-        c = solve_cross_flow_radiation(geom, w, a.cross_flow, opt);
+        c = solve_cross_flow_radiation(geom, w, a.cross_flow, opt, {},
+                                       a.convective == "tuck" ? ConvectivePressure::Tuck : ConvectivePressure::Direct);
       } catch (const std::invalid_argument& e) {
         throw InputError(fmt::format("--omega {} with --cross-flow-m-s {}: {}", w, a.cross_flow, e.what()));
       }
@@ -204,6 +209,10 @@ void add_section_command(CLI::App& app, int& exit_code) {
                 "file of the exciting-force table (default: beside -o FILE.csv as FILE_excitation.csv)");
   s->add_option("--cross-flow-m-s", sa->cross_flow,
                 "steady cross-flow W (m/s): the water's velocity past the section along +y (port); all nine mode pairs")
+      ->capture_default_str();
+  s->add_option("--convective-pressure", sa->convective,
+                "with --cross-flow-m-s: the pressure's convective term by Tuck's theorem (tuck, as STF's speed terms) or integrated "
+                "directly (direct)")
       ->capture_default_str();
   s->add_option("-o,--output", sa->output, "CSV file (default: standard output)");
   s->callback([sa, &exit_code] { exit_code = run_section(*sa); });

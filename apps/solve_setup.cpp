@@ -61,6 +61,7 @@ PreparedCase prepare_case(const SolveCase& c, int threads) {
   sc.drift_deg = c.drift_deg;
   // the case's first drift method (driftstrip solve runs the others after it)
   sc.drift_method = !c.drift_method.empty() && c.drift_method.front() == "tau" ? DriftMethod::Tau : DriftMethod::Asm;
+  sc.tau_convective = c.tau_pressure == "direct" ? ConvectivePressure::Direct : ConvectivePressure::Tuck;
   if (!c.offsets_path.empty()) {
     sc.table = parse_offset_table(read_file(c.offsets_path), c.offsets_path);
     const OffsetTable& t = *sc.table;

@@ -236,7 +236,7 @@ void seed_seaway_waves(const SeakeepingCase& c, SeakeepingResults& res, std::siz
 /// DriftResult. @param[in] own_cut the hull's own sections @param[in,out] tau the solver (made on first use)
 DriftResult solve_tau_drift(const SeakeepingCase& c, SeakeepingResults& res, std::size_t d, const SeakeepingProblem& own_cut,
                             std::unique_ptr<TauStripSolver>& tau, const PipelineHooks& hooks, long& done, long total) {
-  if (!tau) tau = std::make_unique<TauStripSolver>(own_cut);
+  if (!tau) tau = std::make_unique<TauStripSolver>(own_cut, c.tau_convective);
   const double beta_deg = res.drift_deg[d], beta = beta_deg * M_PI / 180.0;
   DriftResult dr;
   dr.drift_deg = beta_deg;

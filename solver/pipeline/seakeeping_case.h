@@ -14,6 +14,7 @@
 #include "solver/pipeline/results.h"
 #include "solver/pipeline/seaway_statistics.h"
 #include "solver/motions/roll_damping.h"
+#include "solver/section/cross_flow_section.h"
 #include "solver/waves/waves.h"
 
 namespace driftstrip {
@@ -59,6 +60,8 @@ struct SeakeepingCase {
   int threads = 1;  ///< section solves; the results are identical for any number
   /// The drift method of the drift angles other than 0 (at 0 both are the ordinary strip method). Tau needs a mesh.
   DriftMethod drift_method = DriftMethod::Asm;
+  /// The tau method's form of the stream's convective pressure (cross_flow_section.h): Tuck's theorem, or direct.
+  ConvectivePressure tau_convective = ConvectivePressure::Tuck;
 };
 
 /// What the pipeline tells its caller while it runs (all optional).

@@ -53,7 +53,8 @@ RadiationSolution as_strip_section(const CrossFlowRadiation& c, const BemOptions
 }
 }  // namespace
 
-TauStripSolver::TauStripSolver(SeakeepingProblem own_cut) : p_(own_cut), ordinary_(std::move(own_cut)) {
+TauStripSolver::TauStripSolver(SeakeepingProblem own_cut, ConvectivePressure convective)
+    : p_(own_cut), convective_(convective), ordinary_(std::move(own_cut)) {
   if (p_.table.drift_deg != 0.0)
     throw std::invalid_argument("tau strip method: the hull's own sections are needed (a cut at drift 0, not " +
                                 std::to_string(p_.table.drift_deg) + " deg)");
@@ -123,7 +124,7 @@ ConditionResult TauStripSolver::solve(double drift_deg, double speed, double hea
   std::vector<StationCrossFlow> cross(stations.size());
   const CrossFlowIncidentWave incident{wave.wave_number_1_m, std::sin(wave.heading_rad), wave.omega_rad_s};
   for (std::size_t k = 0; k < stations.size(); ++k) {
-    const CrossFlowRadiation c = solve_cross_flow_radiation(stations[k].geometry, we, W, bem, {incident});
+    const CrossFlowRadiation c = solve_cross_flow_radiation(stations[k].geometry, we, W, bem, {incident}, convective_);
     if (!c.added_mass.allFinite() || !c.damping.allFinite() || !c.diffraction.front().allFinite() ||
         !c.convective_diffraction.front().allFinite())
       throw std::runtime_error("non-finite section coefficients at stage 'section in a cross-flow', station x = " +

@@ -7,6 +7,7 @@
 /// strips summed and the 5-DOF motions solved in hull axes. Beside the ASM of SeakeepingSolver (the hull turned by beta
 /// and cut across the track), on the same hull, stations, fluid, mass and roll damping.
 #include "solver/seakeeping/seakeeping.h"
+#include "solver/section/cross_flow_section.h"
 
 #include <atomic>
 #include <memory>
@@ -20,7 +21,8 @@ class TauStripSolver {
   /// @param[in] own_cut the problem of the hull's own sections: its table cut at drift 0 (hull axes = its travel axes),
   ///            panels, fluid, mass, hydrostatics and roll damping
   /// @throws std::invalid_argument when the table is not cut at drift 0
-  explicit TauStripSolver(SeakeepingProblem own_cut);
+  /// @param[in] convective the form of the stream's convective pressure in the sections' forces (cross_flow_section.h)
+  explicit TauStripSolver(SeakeepingProblem own_cut, ConvectivePressure convective = ConvectivePressure::Tuck);
 
   /// One wave. Where the cross-flow vanishes (beta = 0 or U = 0) this is the ordinary strip method itself
   /// (SeakeepingSolver on the same cut, the waves turned into hull axes), so beta = 0 reproduces it exactly.
@@ -38,6 +40,7 @@ class TauStripSolver {
 
  private:
   SeakeepingProblem p_;
+  ConvectivePressure convective_;
   SeakeepingSolver ordinary_;  ///< the ordinary strip method on the same cut (W = 0)
   std::unique_ptr<StripHull> strip_hull_;
   Matrix5d mass_, restoring_;  ///< hull axes, about the origin

@@ -128,7 +128,7 @@ inline double roll_normal_at(const Vector2d& q, const Vector2d& n, const Vector2
 }  // namespace
 
 CrossFlowRadiation solve_cross_flow_radiation(const SectionGeometry& g, double omega, double W, const BemOptions& opt,
-                                              const std::vector<CrossFlowIncidentWave>& incident) {
+                                              const std::vector<CrossFlowIncidentWave>& incident, ConvectivePressure convective) {
   validate_section(g);
   if (!std::isfinite(omega) || omega <= 0.0)
     throw std::invalid_argument("cross-flow section: omega must be finite and > 0, got " + std::to_string(omega));
@@ -235,6 +235,7 @@ CrossFlowRadiation solve_cross_flow_radiation(const SectionGeometry& g, double o
   r.waves = green.waves();
   Eigen::Matrix3cd T = Eigen::Matrix3cd::Zero();
   Eigen::MatrixXcd pressure(N, nc);  // phi + (i W / omega) d(phi)/dy, internal
+  std::vector<cd> tuck_roll;         // Tuck's form of int n_4 (i W / omega) d(phi_j)/dy ds per column
   for (int j = 0; j < nc; ++j) {
     Eigen::VectorXcd col = phi.col(j), dphids(N);
     for (const PiecePanels& pp : pieces) {
@@ -248,10 +249,21 @@ CrossFlowRadiation solve_cross_flow_radiation(const SectionGeometry& g, double o
       pressure(p, j) = col(p) + kI * W / omega * dphidy;
     }
   }
-  for (int j = 0; j < 3; ++j)
+  if (convective == ConvectivePressure::Tuck) {
+    // int n_k (i W / omega) d(phi)/dy ds = -(i / omega) int m_k phi ds with m = (0, 0, W n_z): the convective part of
+    // each column moves from the pressure to its m-term integral (the roll row only)
+    for (int j = 0; j < nc; ++j) {
+      cd m_phi = 0.0;
+      for (int p = 0; p < N; ++p) m_phi += W * panels[p].normal.y() * phi(p, j) * panels[p].length;
+      tuck_roll.push_back(-kI / omega * m_phi);  // = int n_4 (i W / omega) d(phi_j)/dy ds by Tuck's theorem
+      for (int p = 0; p < N; ++p) pressure(p, j) = phi(p, j);
+    }
+  }
+  for (int j = 0; j < 3; ++j) {
     for (int p = 0; p < N; ++p)
       for (int k = 0; k < 3; ++k) T(k, j) -= pressure(p, j) * nk(p, k) * panels[p].length;
-  r.pressure_potential = pressure.leftCols(3).conjugate();
+    if (convective == ConvectivePressure::Tuck) T(2, j) -= tuck_roll[j];
+  }
   for (int q = 0; q < nw_in; ++q) {
     Eigen::Vector3cd d = Eigen::Vector3cd::Zero(), dc = Eigen::Vector3cd::Zero();
     for (int p = 0; p < N; ++p)
@@ -259,6 +271,7 @@ CrossFlowRadiation solve_cross_flow_radiation(const SectionGeometry& g, double o
         d(k) += phi(p, 3 + q) * nk(p, k) * panels[p].length;
         dc(k) += (pressure(p, 3 + q) - phi(p, 3 + q)) * nk(p, k) * panels[p].length;
       }
+    if (convective == ConvectivePressure::Tuck) dc(2) = tuck_roll[3 + q];
     r.diffraction.push_back(d.conjugate());
     r.convective_diffraction.push_back(dc.conjugate());
   }

@@ -8,7 +8,7 @@
 ///   free surface   (-i omega + W d/dy)^2 phi + g phi_z = 0            (internal e^{-i omega t})
 ///   body           d(phi_j)/dn = n_j + i m_j / omega per unit velocity, m = (0, 0, W n_z)
 ///                  (Ogilvie & Tuck 1969 m-terms of a uniform stream: m_4 = -(n . grad)(x cross W)_x)
-///   pressure       p = -rho (-i omega + W d/dy) phi
+///   pressure       p = -rho (-i omega + W d/dy) phi, its convective term in Tuck's form by default (ConvectivePressure)
 /// solved by Green's second identity with the uniform-stream source (uniform_stream_green.h). The free-surface
 /// integral of that identity does not vanish as in still water: it leaves, at each waterline end, the terms
 ///   (1/g) [-2 i omega W phi G + W^2 (G phi_xi - phi G_xi)]
@@ -34,6 +34,17 @@ struct CrossFlowIncidentWave {
   double omega_rad_s = 0.0;      ///< its frequency omega_0 (the amplitude's g / omega_0)
 };
 
+/// How the force takes the pressure's convective term rho W d(phi)/dy (docs/theory.md section 11).
+enum class ConvectivePressure {
+  /// Tuck's theorem, int n_j W d(phi)/dy ds = -int m_j phi ds (Ogilvie & Tuck 1969): the form STF's strip theory uses
+  /// for the forward speed along the hull, and the one a linearisation whose steady flow is tangent to the body
+  /// satisfies; with the uniform stream only the roll has an m-term (W n_z)
+  Tuck,
+  /// integrated directly with d(phi)/dy on the body (the Neumann-Kelvin model's own pressure; its uniform stream is not
+  /// tangent to the section, so the two differ)
+  Direct,
+};
+
 /// Radiation of one section in a cross-flow at one frequency (all nine mode pairs: the stream couples sway, heave
 /// and roll even on a symmetric section).
 struct CrossFlowRadiation {
@@ -44,11 +55,10 @@ struct CrossFlowRadiation {
   /// phi_j at the panel midpoints per unit velocity amplitude, API convention Re(phi e^{+i omega t}).
   Eigen::Matrix<std::complex<double>, Eigen::Dynamic, 3> potential;
   /// a_kj, b_kj per unit length from the pressure with its convective term: T_kj = -int (phi_j + (i W / omega)
-  /// d(phi_j)/dy) n_k ds (internal convention), a = rho Re T, b = rho omega Im T.
+  /// d(phi_j)/dy) n_k ds directly, or T_kj = -int phi_j n_k ds + (i / omega) int m_k phi_j ds in Tuck's form (internal
+  /// convention), a = rho Re T, b = rho omega Im T.
   Eigen::Matrix3d added_mass, damping;
-  /// phi_j + (W / (i omega)) d(phi_j)/dy at the panel midpoints (API): the potential whose -rho (i omega) times is the
-  /// pressure, so that a, b = the section_bem relation a = rho Re T, b = -rho omega Im T with T = -int psi n ds.
-  Eigen::Matrix<std::complex<double>, Eigen::Dynamic, 3> pressure_potential;
+
   /// Per incident wave: D_b = int n_b phi_7 ds (API, per unit wave amplitude; b = sway, heave, roll about the roll axis),
   /// the diffraction potential phi_7 solved in the stream with d(phi_7)/dn = -d(phi_0)/dn: what strip.cpp's STF
   /// diffraction D_b is, without Haskind's shortcut (which would need the reversed stream and Tuck's theorem) ...
@@ -71,7 +81,9 @@ struct CrossFlowRadiation {
 /// @param[in] opt fluid, roll axis, irregular-frequency removal (green_function and use_symmetry are not used)
 /// @return the coefficients @throws std::invalid_argument for bad geometry, omega, or tau at 1/4
 /// @param[in] incident incident waves whose diffraction is solved in the same system (CrossFlowRadiation::diffraction)
+/// @param[in] convective the form of the pressure's convective term in the forces (a, b, the diffraction's part)
 CrossFlowRadiation solve_cross_flow_radiation(const SectionGeometry& g, double omega_rad_s, double cross_flow_m_s,
-                                              const BemOptions& opt, const std::vector<CrossFlowIncidentWave>& incident = {});
+                                              const BemOptions& opt, const std::vector<CrossFlowIncidentWave>& incident = {},
+                                              ConvectivePressure convective = ConvectivePressure::Tuck);
 
 }  // namespace driftstrip

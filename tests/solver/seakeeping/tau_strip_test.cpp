@@ -120,6 +120,30 @@ TEST(TauStrip, OvertakenWavesTendToTheOrdinaryStripMethodsAsBetaVanishes) {
   EXPECT_LT(worst, 1e-2);
 }
 
+TEST(TauStrip, DriftRollDampingAgreesWithTheAsm) {
+  // The ASM's strongest drift effect, the beam-sea roll damped by drift at speed, is sin^2(beta) (U / omega_e)^2 B33
+  // (STF's pitch speed term seen by the hull's roll; validation.md section 13). The tau method gets it from the
+  // sections' roll m-term W n_z with the convective pressure in Tuck's form, (W / omega_e)^2 B33 with W = U sin(beta):
+  // the two methods' hull-frame potential roll damping at the roll resonance agree (measured within 2.5 % here); with
+  // the convective pressure integrated directly the Neumann-Kelvin sections miss it (under a tenth of the ASM's)
+  SeakeepingProblem own = make_problem(sr108().sc, 0.0);
+  own.frequency_grid = 0;
+  TauStripSolver tuck(own), direct(own, ConvectivePressure::Direct);
+  const double U = 0.275 * std::sqrt(9.81 * 175), w = 0.345;
+  const int roll = index(Mode::Roll);
+  for (double beta : {5.0, 10.0}) {
+    SeakeepingProblem p = make_problem(sr108().sc, beta);
+    p.frequency_grid = 0;
+    SeakeepingSolver asm_solver(std::move(p));
+    const double b = beta * M_PI / 180.0;
+    auto b44 = [&](const ConditionResult& r) { return travel_to_hull_matrix(r.damping, b)(roll, roll); };
+    const double a = b44(asm_solver.solve(U, 90.0, w)), t = b44(tuck.solve(beta, U, 90.0, w)), d = b44(direct.solve(beta, U, 90.0, w));
+    std::printf("[ measured ] beta %g: hull-frame B44 ASM %.4g, tau (Tuck) %.4g, tau (direct) %.4g\n", beta, a, t, d);
+    EXPECT_NEAR(t / a, 1.0, 0.05) << "beta " << beta;
+    EXPECT_LT(std::abs(d), 0.1 * a) << "beta " << beta;
+  }
+}
+
 TEST(TauStrip, TheCriticalTauIsLeftUnsolvedWithANote) {
   // omega_e |W| / g = 1/4 exactly: the wave is reported unsolved, the run goes on
   TauStripSolver tau = tau_solver();
