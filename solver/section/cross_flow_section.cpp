@@ -255,7 +255,7 @@ CrossFlowRadiation solve_cross_flow_radiation(const SectionGeometry& g, double o
     for (int j = 0; j < nc; ++j) {
       cd m_phi = 0.0;
       for (int p = 0; p < N; ++p) m_phi += W * panels[p].normal.y() * phi(p, j) * panels[p].length;
-      tuck_roll.push_back(-kI / omega * m_phi);  // = int n_4 (i W / omega) d(phi_j)/dy ds by Tuck's theorem
+      tuck_roll.push_back(-kI / omega * m_phi);  // Tuck's form of int n_4 (i W / omega) d(phi_j)/dy ds (exact for a tangent stream)
       for (int p = 0; p < N; ++p) pressure(p, j) = phi(p, j);
     }
   }

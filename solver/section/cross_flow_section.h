@@ -36,9 +36,10 @@ struct CrossFlowIncidentWave {
 
 /// How the force takes the pressure's convective term rho W d(phi)/dy (docs/theory.md section 11).
 enum class ConvectivePressure {
-  /// Tuck's theorem, int n_j W d(phi)/dy ds = -int m_j phi ds (Ogilvie & Tuck 1969): the form STF's strip theory uses
-  /// for the forward speed along the hull, and the one a linearisation whose steady flow is tangent to the body
-  /// satisfies; with the uniform stream only the roll has an m-term (W n_z)
+  /// Tuck's theorem, int n_j W d(phi)/dy ds = -int m_j phi ds (Ogilvie & Tuck 1969), as STF's strip theory takes the
+  /// forward speed along the hull. Exact for a steady flow tangent to the body; for the uniform stream across a section
+  /// it drops the corner and waterline terms, so it is a modelling choice here (docs/theory.md section 11). With the
+  /// uniform stream only the roll has an m-term (W n_z)
   Tuck,
   /// integrated directly with d(phi)/dy on the body (the Neumann-Kelvin model's own pressure; its uniform stream is not
   /// tangent to the section, so the two differ)

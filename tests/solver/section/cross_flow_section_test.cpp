@@ -4,6 +4,7 @@
 // of Green's theorem (the body's term against the radiated waves' flux) that checks the source, the panel system and
 // the far field together.
 #include "solver/section/cross_flow_section.h"
+#include "solver/section/section_panels.h"
 
 #include "tests/solver/hull_fixtures.h"
 
@@ -78,6 +79,28 @@ TEST(CrossFlowSection, StillWaterIsTheDeepWaterProblem) {
   }
 }
 
+TEST(CrossFlowSection, TucksFormGivesTheRollTheStreamsHeaveLikeDamping) {
+  // the roll's m-term W n_z drives a heave-like flow (W / omega) n_z per unit roll velocity, whose moment in Tuck's form
+  // of the convective pressure is (W / omega)^2 of the heave damping to leading order: on a rectangle (B 20 m, T 8 m,
+  // roll about the waterline centre) the increase of b44 over still water is 1.06 (W / omega)^2 b33 (the rest is of
+  // the same order in W: W (a43 - a34) of the section in the stream), at W 0.8 and 0.2 m/s; integrated directly the
+  // Neumann-Kelvin pressure gives no such increase (b44 even falls)
+  BemOptions o;
+  SectionPiece box;
+  box.points = {{-10.0, 0.0}, {-10.0, -8.0}, {10.0, -8.0}, {10.0, 0.0}};
+  SectionGeometry rect;
+  rect.pieces.push_back(panel_contour(box, 60, 30.0));  // as driftstrip section --rectangle 20 8
+  const double omega = 0.4;
+  const CrossFlowRadiation still = solve_cross_flow_radiation(rect, omega, 0.0, o);
+  for (double W : {0.8, 0.2}) {
+    const double expected = (W / omega) * (W / omega) * still.damping(1, 1);
+    const CrossFlowRadiation t = solve_cross_flow_radiation(rect, omega, W, o, {}, ConvectivePressure::Tuck);
+    const CrossFlowRadiation d = solve_cross_flow_radiation(rect, omega, W, o, {}, ConvectivePressure::Direct);
+    EXPECT_NEAR((t.damping(2, 2) - still.damping(2, 2)) / expected, 1.0, 0.1) << "W " << W;
+    EXPECT_LT(d.damping(2, 2) - still.damping(2, 2), 0.0) << "W " << W;
+  }
+}
+
 TEST(CrossFlowSection, MirrorSymmetryReversesTheStream) {
   // a port/starboard symmetric section in -W is the mirror image of the one in W: A_jk(-W) = s_j s_k A_jk(W)
   BemOptions o;
@@ -141,9 +164,10 @@ TEST(CrossFlowSection, DiffractionInAStreamMirrors) {
   o.roll_axis_m = Vector2d(0.0, -0.4);
   const SectionGeometry g = ship_section(1.2, 1.0, 0.3, 8);
   const double omega_e = 1.7, omega0 = 1.3, k = omega0 * omega0 / o.g_m_s2;
+  for (ConvectivePressure form : {ConvectivePressure::Tuck, ConvectivePressure::Direct})
   for (double W : {0.4, 1.3}) {
-    const CrossFlowRadiation f = solve_cross_flow_radiation(g, omega_e, W, o, {{k, 0.6, omega0}});
-    const CrossFlowRadiation r = solve_cross_flow_radiation(g, omega_e, -W, o, {{k, -0.6, omega0}});
+    const CrossFlowRadiation f = solve_cross_flow_radiation(g, omega_e, W, o, {{k, 0.6, omega0}}, form);
+    const CrossFlowRadiation r = solve_cross_flow_radiation(g, omega_e, -W, o, {{k, -0.6, omega0}}, form);
     const Eigen::Vector3cd s(-1.0, 1.0, -1.0);
     EXPECT_LT((r.diffraction.front() - s.cwiseProduct(f.diffraction.front())).norm(), 1e-9 * f.diffraction.front().norm());
     EXPECT_LT((r.convective_diffraction.front() - s.cwiseProduct(f.convective_diffraction.front())).norm(),
