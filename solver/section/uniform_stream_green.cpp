@@ -151,10 +151,11 @@ UniformStreamGreen::Point UniformStreamGreen::at(const Eigen::Vector2d& p, const
 
 UniformStreamGreen::NodeTerms UniformStreamGreen::node_terms(const Eigen::Vector2d& p, const Eigen::Vector2d& q) const {
   NodeTerms t;
-  for (int h = 0; h < 2; ++h) {
-    t.Z[h] = half_argument(p, q, h == 0 ? +1 : -1);
-    t.logZ[h] = std::log(t.Z[h]);
-  }
+  // Z- = conj(Z+), and log is conjugation-symmetric away from its cut (Re Z >= 0 here): one complex log per node
+  t.Z[0] = half_argument(p, q, +1);
+  t.Z[1] = std::conj(t.Z[0]);
+  t.logZ[0] = std::log(t.Z[0]);
+  t.logZ[1] = std::conj(t.logZ[0]);
   for (std::size_t k = 0; k < terms_.size(); ++k) {
     const StreamWaveTerm& tm = terms_[k];
     t.R[k] = stream_ray_integral(tm.a, tm.pole, t.Z[tm.side > 0 ? 0 : 1]);
