@@ -96,17 +96,14 @@ int run_section(const SectionArgs& a) {
   if (!std::isfinite(a.cross_flow)) throw InputError("--cross-flow-m-s must be a finite speed");
   if (a.convective != "tuck" && a.convective != "direct")
     throw InputError("--convective-pressure must be tuck (Tuck's theorem, as STF's speed terms) or direct");
-  if (a.cross_flow != 0.0 && !a.excitation_heading.empty())
-    throw InputError("--excitation-heading is not available with --cross-flow-m-s (the section in a cross-flow has its "
-                     "radiation problem only so far); run the two separately");
   const char* modes[3] = {"sway", "heave", "roll"};
   // Each table in a file of its own that starts with its header row; what it holds goes to standard error.
   fmt::print(stderr, "note: section coefficients per metre of length: {}; rho {}, g {}, roll axis ({}, {}), irregular-frequency "
              "removal {}; docs/conventions.md\n", what, a.rho, a.g, axis.x(), axis.y(), a.no_removal ? "off" : "on");
   if (!a.excitation_heading.empty())
     fmt::print(stderr, "note: sectional exciting force per unit wave amplitude and length (N/m per m; roll N m/m per m, about the "
-               "roll axis); beam seas (90, 270): exact 2D diffraction; other headings: STF f_j + h_j at zero speed; phase lead on "
-               "the crest at the origin\n");
+               "roll axis); beam seas (90, 270): exact 2D diffraction; other headings: STF f_j + h_j at zero speed (with "
+               "--cross-flow-m-s: every heading's diffraction solved in the stream); phase lead on the crest at the origin\n");
   std::ostringstream o;
   o << "omega_rad_s,mode_i,mode_j,added_mass,damping\n";
   std::ostringstream x;
@@ -118,10 +115,14 @@ int run_section(const SectionArgs& a) {
   bool noted_upstream = false;
   for (double w : a.omega) {
     RadiationSolution r;
+    CrossFlowRadiation c;  // in a cross-flow: the radiation and the diffraction of each heading's wave in one system
+    std::vector<double> headings;
+    for (double h : a.excitation_heading) headings.push_back(std::fmod(std::fmod(h, 360.0) + 360.0, 360.0));
     if (a.cross_flow != 0.0) {
-      CrossFlowRadiation c;
+      std::vector<CrossFlowIncidentWave> incident;
+      for (double hm : headings) incident.push_back({w * w / a.g, std::sin(hm * M_PI / 180.0), w});
       try {
-        c = solve_cross_flow_radiation(geom, w, a.cross_flow, opt, {},
+        c = solve_cross_flow_radiation(geom, w, a.cross_flow, opt, incident,
                                        a.convective == "tuck" ? ConvectivePressure::Tuck : ConvectivePressure::Direct);
       } catch (const std::invalid_argument& e) {
         throw InputError(fmt::format("--omega {} with --cross-flow-m-s {}: {}", w, a.cross_flow, e.what()));
@@ -142,10 +143,22 @@ int run_section(const SectionArgs& a) {
           throw std::runtime_error(fmt::format("non-finite coefficient at omega = {} rad/s: stage 'section'", w));
         o << fmt::format("{:.10g},{},{},{:.10g},{:.10g}\n", w, modes[i], modes[j], r.added_mass(i, j), r.damping(i, j));
       }
-    for (double h : a.excitation_heading) {
-      const double hm = std::fmod(std::fmod(h, 360.0) + 360.0, 360.0);
+    for (std::size_t q = 0; q < headings.size(); ++q) {
+      const double hm = headings[q];
       SectionExcitation e;
-      if (std::abs(hm - 90) < 1e-9 || std::abs(hm - 270) < 1e-9) {
+      if (a.cross_flow != 0.0) {
+        // in the stream: the Froude-Krylov force of the undisturbed wave (the stream does not change it) and the
+        // diffraction solved in the stream, its force rho i omega (D_b + its convective part) about the roll axis
+        StripOptions so;
+        so.rho_kg_m3 = a.rho;
+        so.g_m_s2 = a.g;
+        const SectionalExcitation f =
+            sectional_excitation(geom, solve_radiation(geom, w, opt), make_wave_condition(w, 0.0, hm * M_PI / 180.0, a.g), so);
+        e.froude_krylov = f.froude_krylov;
+        e.froude_krylov(2) -= axis.x() * e.froude_krylov(1) - axis.y() * e.froude_krylov(0);  // origin -> roll axis
+        e.diffraction = std::complex<double>(0.0, a.rho * w) * (c.diffraction[q] + c.convective_diffraction[q]);
+        e.total = e.froude_krylov + e.diffraction;
+      } else if (std::abs(hm - 90) < 1e-9 || std::abs(hm - 270) < 1e-9) {
         // beam seas: the exact 2D diffraction problem
         e = solve_beam_diffraction(geom, w, std::abs(hm - 90) < 1e-9 ? +1 : -1, opt);
       } else {

@@ -842,7 +842,27 @@ TEST(Cli, SectionInACrossFlow) {
   const RunResult c = run("section --semicircle 1 --omega 2 --cross-flow-m-s 1.22625");
   EXPECT_EQ(c.status, 2) << c.out;
   EXPECT_NE(c.out.find("critical"), std::string::npos) << c.out;
-  EXPECT_EQ(run("section --semicircle 1 --omega 2 --cross-flow-m-s 0.3 --excitation-heading 90").status, 2);
+  // the exciting forces in the stream: as the stream vanishes, the beam-sea rows tend to the exact still-water
+  // diffraction's (the interior points 2 % of the beam below the waterline make the rest, measured 4e-7 here)
+  auto amplitudes = [](const std::string& out) {
+    std::vector<double> v;
+    bool table = false;
+    for (std::stringstream ss(out); !ss.eof();) {
+      std::string line;
+      std::getline(ss, line);
+      if (line.rfind("omega_rad_s,heading_deg", 0) == 0) table = true;
+      const auto c = csv_cells(line);
+      if (table && c.size() == 9 && c[1] == "90") v.push_back(std::stod(c[7]));
+    }
+    return v;
+  };
+  const RunResult still = run("section --rectangle 2 1 --omega 2 --excitation-heading 90,135");
+  const RunResult faint = run("section --rectangle 2 1 --omega 2 --excitation-heading 90,135 --cross-flow-m-s 1e-6");
+  ASSERT_EQ(faint.status, 0) << faint.out;
+  const std::vector<double> a0 = amplitudes(still.out), a1 = amplitudes(faint.out);
+  ASSERT_EQ(a0.size(), 3u);
+  ASSERT_EQ(a1.size(), 3u);
+  for (int j = 0; j < 3; ++j) EXPECT_NEAR(a1[j], a0[j], 1e-5 * a0[j]) << "mode " << j;
 }
 
 /// `driftstrip equilibrium` on write_case(name, from, to) with `tables` added after the wave lengths, into a fresh
