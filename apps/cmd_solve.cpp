@@ -131,7 +131,15 @@ int run_solve(const SolveArgs& a) {
   if (c.plots) summary["plots"] = write_solve_report(report, tmp);
   write_file_atomic((tmp / "summary.json").string(), summary.dump(2) + "\n");
   write_file_atomic((tmp / "README.txt").string(), folder_readme(c, summary));
-  if (!a.netcdf.empty()) write_file_atomic(a.netcdf, results_netcdf(res, c.fluid, c.lpp_m));
+  if (!a.netcdf.empty()) {
+    write_file_atomic(a.netcdf, results_netcdf(res, c.fluid, c.lpp_m));
+    // the other drift methods beside it: FILE.nc -> FILE_<method>.nc
+    for (std::size_t m = 1; m < by_method.size(); ++m) {
+      const fs::path nc(a.netcdf);
+      write_file_atomic((nc.parent_path() / (nc.stem().string() + "_" + c.drift_method[m] + nc.extension().string())).string(),
+                        results_netcdf(by_method[m], c.fluid, c.lpp_m));
+    }
+  }
   folder.commit();
 
   const NaturalPeriods& t = res.natural_periods;
@@ -143,7 +151,7 @@ int run_solve(const SolveArgs& a) {
              a.output);
   if (by_method.size() > 1)
     fmt::print(stderr, "(those of drift method {}; the others' in {}/<method>/, all of them side by side in drift_methods.csv{})\n",
-               c.drift_method.front(), a.output, a.netcdf.empty() ? "" : "; the NetCDF file holds the first method's");
+               c.drift_method.front(), a.output, a.netcdf.empty() ? "" : "; the others' NetCDF files beside the first as FILE_<method>.nc");
   return kExitOk;
 }
 

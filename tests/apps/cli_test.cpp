@@ -764,8 +764,10 @@ TEST(Cli, SolveByBothDriftMethods) {
   const std::string out = ::testing::TempDir() + "/driftstrip_both_methods";
   std::filesystem::remove_all(out);
   const std::string path = write_case("both.toml", "froude = [0.2]", "froude = [0.2]\ndrift_deg = [0, 5]\ndrift_method = [\"asm\", \"tau\"]");
-  const RunResult r = run("solve " + path + " -o " + out);
+  const RunResult r = run("solve " + path + " -o " + out + " --netcdf " + out + "_both.nc");
   ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_TRUE(std::filesystem::exists(out + "_both.nc"));
+  EXPECT_TRUE(std::filesystem::exists(out + "_both_tau.nc"));
   for (const char* f : {"raos.csv", "drift_methods.csv", "tau/raos.csv", "tau/summary.json", "tau/coefficients.csv",
                         "plots/drift_methods_roll_heading135_fn0.200.svg"})
     EXPECT_TRUE(std::filesystem::exists(out + "/" + f)) << f;
