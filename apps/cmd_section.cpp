@@ -143,6 +143,8 @@ int run_section(const SectionArgs& a) {
           throw std::runtime_error(fmt::format("non-finite coefficient at omega = {} rad/s: stage 'section'", w));
         o << fmt::format("{:.10g},{},{},{:.10g},{:.10g}\n", w, modes[i], modes[j], r.added_mass(i, j), r.damping(i, j));
       }
+    // the still-water solution the Froude-Krylov integrals of sectional_excitation take in a cross-flow (once per omega)
+    const RadiationSolution still = a.cross_flow != 0.0 && !headings.empty() ? solve_radiation(geom, w, opt) : RadiationSolution{};
     for (std::size_t q = 0; q < headings.size(); ++q) {
       const double hm = headings[q];
       SectionExcitation e;
@@ -152,8 +154,7 @@ int run_section(const SectionArgs& a) {
         StripOptions so;
         so.rho_kg_m3 = a.rho;
         so.g_m_s2 = a.g;
-        const SectionalExcitation f =
-            sectional_excitation(geom, solve_radiation(geom, w, opt), make_wave_condition(w, 0.0, hm * M_PI / 180.0, a.g), so);
+        const SectionalExcitation f = sectional_excitation(geom, still, make_wave_condition(w, 0.0, hm * M_PI / 180.0, a.g), so);
         e.froude_krylov = f.froude_krylov;
         e.froude_krylov(2) -= axis.x() * e.froude_krylov(1) - axis.y() * e.froude_krylov(0);  // origin -> roll axis
         e.diffraction = std::complex<double>(0.0, a.rho * w) * (c.diffraction[q] + c.convective_diffraction[q]);

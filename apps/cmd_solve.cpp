@@ -33,6 +33,17 @@ struct SolveArgs {
   std::string netcdf;  ///< also write the results as NetCDF (docs/python.md)
 };
 
+/// The tables of one result set into dir: RAOs, exciting forces, coefficients, roll damping, drift forces, the WAMIT
+/// files and the sea-state statistics where the case asks for them (the first drift method's folder and the others').
+void write_result_tables(const SeakeepingResults& res, const SolveReport& report, const PreparedCase& pc, const SolveCase& c,
+                         const fs::path& dir) {
+  write_tables(res, report, dir);
+  write_roll_damping(res, pc, c, dir);
+  write_drift_forces(res, pc, c, dir);
+  if (c.wamit) write_wamit_sets(res, pc.sc, dir);
+  if (!c.seaways.empty()) write_statistics(res, c, dir);
+}
+
 int run_solve(const SolveArgs& a) {
   const SolveCase c = read_case(a.case_file);
   if (a.threads < 0 || a.threads > 256) throw InputError("--threads must be from 1 to 256 (0: the number of cores)");
@@ -58,7 +69,7 @@ int run_solve(const SolveArgs& a) {
     for (const auto& n : d.table.notes) fmt::print(stderr, "note: drift {} deg: {}\n", d.drift_deg, n);
     for (const auto& w : d.warnings) fmt::print(stderr, "warning: drift {} deg: {}\n", d.drift_deg, w);
     // the cuts across the track once: the tau method's sections are the cut at 0 deg, which either method writes
-    if (!c.offsets || (d.method == "tau" && d.drift_deg != 0.0)) return;
+    if (!c.offsets || d.in_cross_flow()) return;
     const std::string label = fmt::format("beta = {:g} deg", d.drift_deg);
     if (std::find(table_labels.begin(), table_labels.end(), label) != table_labels.end()) return;
     write_file_atomic((tmp / fmt::format("offsets/beta_{:g}.off", d.drift_deg)).string(), offset_table_to_text(d.table));
@@ -86,11 +97,7 @@ int run_solve(const SolveArgs& a) {
   report.fluid = c.fluid;
   report.results = &res;
   report.body_plan = c.offsets && !tables.empty();
-  write_tables(res, report, tmp);
-  write_roll_damping(res, pc, c, tmp);
-  write_drift_forces(res, pc, c, tmp);
-  if (c.wamit) write_wamit_sets(res, pc.sc, tmp);
-  if (!c.seaways.empty()) write_statistics(res, c, tmp);
+  write_result_tables(res, report, pc, c, tmp);
   if (c.operability) report.figures = write_operability(res, c, scatter, tmp, c.plots);
   if (c.plots) {
     const auto df = write_drift_force_plots(res, pc, c, tmp);
@@ -107,11 +114,7 @@ int run_solve(const SolveArgs& a) {
     fs::create_directories(sub);
     SolveReport other = report;
     other.results = &by_method[m];
-    write_tables(by_method[m], other, sub);
-    write_roll_damping(by_method[m], pc, c, sub);
-    write_drift_forces(by_method[m], pc, c, sub);
-    if (c.wamit) write_wamit_sets(by_method[m], pc.sc, sub);
-    if (!c.seaways.empty()) write_statistics(by_method[m], c, sub);
+    write_result_tables(by_method[m], other, pc, c, sub);
     if (c.operability) write_operability(by_method[m], c, scatter, sub, false);
     nlohmann::json s_m = summary_json(c, pc, by_method[m]);
     s_m["drift_method"] = c.drift_method[m];
@@ -122,7 +125,7 @@ int run_solve(const SolveArgs& a) {
   if (by_method.size() > 1) {
     std::vector<std::pair<std::string, const SeakeepingResults*>> sets;
     for (std::size_t m = 0; m < by_method.size(); ++m) sets.emplace_back(c.drift_method[m], &by_method[m]);
-    const auto figs = write_drift_method_comparison(sets, c, tmp, c.plots);
+    const auto figs = write_drift_method_comparison(sets, report, tmp, c.plots);
     report.figures.insert(report.figures.end(), figs.begin(), figs.end());
   }
   nlohmann::json summary = summary_json(c, pc, res);

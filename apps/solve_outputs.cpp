@@ -122,7 +122,7 @@ std::size_t write_drift_forces(const SeakeepingResults& res, const PreparedCase&
   std::size_t rows = 0;
   for (std::size_t d = 0; d < res.drift_deg.size(); ++d) {
     // the tau method has no mean wave forces yet (theory.md section 11): its drift angles have no rows
-    if (res.drifts[d].method == "tau" && res.drift_deg[d] != 0.0) continue;
+    if (res.drifts[d].in_cross_flow()) continue;
     const double beta = res.drifts[d].drift_rad();
     // the short-wave limit is frequency independent: one row set per speed and heading, at its first solved wave
     std::vector<char> asymptote_written(res.speed_m_s.size() * res.heading_deg.size(), 0);
@@ -207,13 +207,13 @@ std::vector<std::pair<std::string, std::string>> write_drift_force_plots(const S
 }
 
 std::vector<std::pair<std::string, std::string>> write_drift_method_comparison(
-    const std::vector<std::pair<std::string, const SeakeepingResults*>>& sets, const SolveCase& c, const std::filesystem::path& dir,
-    bool plots) {
+    const std::vector<std::pair<std::string, const SeakeepingResults*>>& sets, const SolveReport& report,
+    const std::filesystem::path& dir, bool plots) {
   std::ostringstream o;
   o << "method,drift_deg,heading_deg,froude,speed_m_s,omega_rad_s,omega_e_rad_s,wavelength_over_lpp,frame,mode,amplitude,phase_deg,"
        "amplitude_nondim\n";
-  // translations per A, rotations per k A (docs/conventions.md)
-  auto nondim = [](const ConditionResult& r, int j, Complex v) { return j == 1 || j == 0 ? std::abs(v) : std::abs(v) / r.wave_number_1_m; };
+  // translations per A, rotations per k A (docs/conventions.md), as raos.csv
+  auto nondim = [&](const ConditionResult& r, const Vector5cd& v) { return nondimensional(report, v, true, r.wave_number_1_m); };
   for (const auto& [name, res] : sets)
     for (std::size_t d = 0; d < res->drift_deg.size(); ++d)
       for (std::size_t s = 0; s < res->speed_m_s.size(); ++s)
@@ -221,21 +221,24 @@ std::vector<std::pair<std::string, std::string>> write_drift_method_comparison(
           for (std::size_t w = 0; w < res->omega_rad_s.size(); ++w) {
             const ConditionResult& r = res->at(d, s, h, w);
             if (!r.solved) continue;
-            for (int f = 0; f < 2; ++f)
+            for (int f = 0; f < 2; ++f) {
+              const Vector5cd& motion = f == 0 ? r.motion_hull : r.motion_travel;
+              const std::array<double, 5> amp = nondim(r, motion);
               for (int j = 0; j < 5; ++j) {
-                const Complex v = f == 0 ? r.motion_hull(j) : r.motion_travel(j);
+                const Complex v = motion(j);
                 o << name << "," << num10(res->drift_deg[d]) << "," << num10(res->heading_deg[h]) << "," << num10(r.froude) << ","
                   << num10(res->speed_m_s[s]) << "," << num10(res->omega_rad_s[w]) << "," << num10(r.omega_e_rad_s) << ","
                   << num10(r.wavelength_over_lpp) << "," << (f == 0 ? "hull" : "travel") << "," << kModes[j] << "," << num10(std::abs(v))
-                  << "," << num10(std::abs(v) > 0 ? std::arg(v) * 180 / M_PI : 0.0) << "," << num10(nondim(r, j, v)) << "\n";
+                  << "," << num10(std::abs(v) > 0 ? std::arg(v) * 180 / M_PI : 0.0) << "," << num10(amp[j]) << "\n";
               }
+            }
           }
   write_file_atomic((dir / "drift_methods.csv").string(), o.str());
   std::vector<std::pair<std::string, std::string>> figures;
   if (!plots || sets.empty()) return figures;
   std::filesystem::create_directories(dir / "plots");
   const SeakeepingResults& ref = *sets.front().second;
-  const double g = c.fluid.g_m_s2, L = c.lpp_m;
+  const double g = report.fluid.g_m_s2, L = report.lpp_m;
   const char* units[5] = {"|sway| / A", "|heave| / A", "|roll| / kA", "|pitch| / kA", "|yaw| / kA"};
   for (std::size_t s = 0; s < ref.speed_m_s.size(); ++s)
     for (std::size_t h = 0; h < ref.heading_deg.size(); ++h)
@@ -256,7 +259,7 @@ std::vector<std::pair<std::string, std::string>> write_drift_method_comparison(
               const ConditionResult& r = res.at(d, s, h, w);
               if (!r.solved) continue;
               ser.x.push_back(r.wavelength_over_lpp);
-              ser.y.push_back(nondim(r, j, r.motion_hull(j)));
+              ser.y.push_back(nondim(r, r.motion_hull)[static_cast<std::size_t>(j)]);
             }
             if (!ser.x.empty()) plot.series.push_back(ser);
           }
@@ -445,9 +448,9 @@ nlohmann::json summary_json(const SolveCase& c, const PreparedCase& pc, const Se
       summary["files"]["seaway_roll.csv"] = "the roll damping linearised stochastically in each sea state: the fixed point of the roll "
                                             "velocity's standard deviation, the roll's, the sweeps it took";
   }
-  const bool any_asm = std::any_of(res.drifts.begin(), res.drifts.end(), [](const DriftResult& d) { return d.method == "asm"; }) ||
-                       std::any_of(res.drift_deg.begin(), res.drift_deg.end(), [](double b) { return b == 0.0; });
-  if (any_asm && res.size() > 0 && std::any_of(res.data(), res.data() + res.size(), [](const ConditionResult& r) { return r.solved; }))
+  const bool any_mean_forces =
+      std::any_of(res.drifts.begin(), res.drifts.end(), [](const DriftResult& d) { return !d.in_cross_flow(); });
+  if (any_mean_forces && res.size() > 0 && std::any_of(res.data(), res.data() + res.size(), [](const ConditionResult& r) { return r.solved; }))
     summary["files"]["drift_forces.csv"] = "mean second-order wave forces per A^2 by method (beam-sea-far-field, far-field at zero speed, radiated-energy added "
                                            "resistance, short-wave-asymptote; docs/theory.md section 9), travel and hull frames, "
                                            "sigma = F / (rho g A^2 B^2 / L), N / (rho g A^2 B^2)";

@@ -54,10 +54,11 @@ void write_wamit_sets(const SeakeepingResults& res, const SeakeepingCase& sc, co
 /// drift_methods.csv: the motions of the drift methods of a case side by side (method, drift, heading, speed, wave,
 /// frame, mode, amplitude, phase, nondimensional amplitude), and with plots one figure per speed, heading and mode of
 /// the hull-frame amplitudes against lambda / L, a curve per method and drift angle (docs/formats.md#solve-outputs).
-/// @param[in] sets (method name, its results), the same dimensions @return the figures written (file, caption)
+/// @param[in] sets (method name, its results), the same dimensions @param[in] report the scales (fluid, Lpp)
+/// @return the figures written (file, caption)
 std::vector<std::pair<std::string, std::string>> write_drift_method_comparison(
-    const std::vector<std::pair<std::string, const SeakeepingResults*>>& sets, const SolveCase& c, const std::filesystem::path& dir,
-    bool plots);
+    const std::vector<std::pair<std::string, const SeakeepingResults*>>& sets, const SolveReport& report,
+    const std::filesystem::path& dir, bool plots);
 
 /// summary.json: inputs, hydrostatics, mass and restoring, natural periods, per drift angle, counts, files.
 nlohmann::json summary_json(const SolveCase& c, const PreparedCase& pc, const SeakeepingResults& res);

@@ -28,6 +28,9 @@ struct DriftResult {
   std::string method = "asm";         ///< the drift method that solved it ("asm", "tau"; at 0 deg both are the same)
   /// beta in radians (the table's own for the ASM; the tau method's table is the hull's own cut at 0)
   double drift_rad() const { return drift_deg * M_PI / 180.0; }
+  /// Solved by the tau method in a cross-flow (beta != 0): its table is the hull's own cut at 0, not a cut across the
+  /// track, and it has no mean wave forces (at beta = 0 either method is the ordinary strip method, with them).
+  bool in_cross_flow() const { return method == "tau" && drift_deg != 0.0; }
 };
 
 /// Zero-speed natural periods in the hull frame (NaN where a mode has no restoring).

@@ -35,14 +35,7 @@ RadiationSolution as_strip_section(const CrossFlowRadiation& c, const BemOptions
   r.wave_number_1_m = wave_number(c.omega_rad_s, bem);
   r.panels = c.panels;
   r.potential = c.potential;
-  r.normal_velocity.resize(static_cast<Eigen::Index>(c.panels.size()), 3);
-  for (std::size_t p = 0; p < c.panels.size(); ++p) {
-    const Panel& pn = c.panels[p];
-    const Eigen::Index i = static_cast<Eigen::Index>(p);
-    r.normal_velocity(i, 0) = pn.normal.x();
-    r.normal_velocity(i, 1) = pn.normal.y();
-    r.normal_velocity(i, 2) = (pn.midpoint.x() - bem.roll_axis_m.x()) * pn.normal.y() - (pn.midpoint.y() - bem.roll_axis_m.y()) * pn.normal.x();
-  }
+  r.normal_velocity = c.normal_velocity;
   coefficients_from_potentials(r, bem.rho_kg_m3, r.added_mass, r.damping);
   const double w = c.omega_rad_s;
   const Complex iw(0.0, w);

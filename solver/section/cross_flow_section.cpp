@@ -121,9 +121,6 @@ cd exp_panel_integral(const Panel& p, double a, double t) {
   return (std::exp(b1) - std::exp(b0)) / d * p.length;
 }
 
-inline double roll_normal_at(const Vector2d& q, const Vector2d& n, const Vector2d& axis) {
-  return (q.x() - axis.x()) * n.y() - (q.y() - axis.y()) * n.x();
-}
 
 }  // namespace
 
@@ -172,7 +169,7 @@ CrossFlowRadiation solve_cross_flow_radiation(const SectionGeometry& g, double o
     const Panel& p = panels[j];
     nk(j, 0) = p.normal.x();
     nk(j, 1) = p.normal.y();
-    nk(j, 2) = roll_normal_at(p.midpoint, p.normal, opt.roll_axis_m);
+    nk(j, 2) = roll_normal(p.midpoint, p.normal, opt.roll_axis_m);
     for (int c = 0; c < 3; ++c) Vn(j, c) = nk(j, c);
     Vn(j, 2) += kI * W * p.normal.y() / omega;
     for (int q = 0; q < nw_in; ++q) {
@@ -278,6 +275,7 @@ CrossFlowRadiation solve_cross_flow_radiation(const SectionGeometry& g, double o
   r.added_mass = opt.rho_kg_m3 * T.real();
   r.damping = opt.rho_kg_m3 * omega * T.imag();
   r.panels = panels;
+  r.normal_velocity = nk;
   r.potential = phi.leftCols(3).conjugate();
 
   r.corner_potential.resize(static_cast<Eigen::Index>(corners.size()), 3);

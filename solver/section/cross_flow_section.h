@@ -53,6 +53,7 @@ struct CrossFlowRadiation {
   double cross_flow_m_s = 0.0;  ///< W, the water's velocity past the section along +y
   double tau = 0.0;             ///< omega W / g
   std::vector<Panel> panels;
+  Eigen::Matrix<double, Eigen::Dynamic, 3> normal_velocity;  ///< n_j at the panel midpoints (sway, heave, roll about the axis)
   /// phi_j at the panel midpoints per unit velocity amplitude, API convention Re(phi e^{+i omega t}).
   Eigen::Matrix<std::complex<double>, Eigen::Dynamic, 3> potential;
   /// a_kj, b_kj per unit length from the pressure with its convective term: T_kj = -int (phi_j + (i W / omega)

@@ -163,10 +163,6 @@ std::vector<Vector2d> lid_points(const Discretisation& d, std::size_t pc, int M)
   return lid;
 }
 
-/// Roll normal n_4 = (y - y_c) n_z - (z - z_c) n_y (docs/theory.md §2) at a point.
-inline double roll_normal(const Vector2d& q, const Vector2d& n, const Vector2d& axis) {
-  return (q.x() - axis.x()) * n.y() - (q.y() - axis.y()) * n.x();
-}
 
 /// Exact moments of the incident-wave exponential e^{K zeta + i s K xi} over every panel, s = +1 and -1:
 /// used for the diffraction normal velocity, the Froude-Krylov force and the Kochin functions.

@@ -225,6 +225,12 @@ class SectionSolver {
 /// @param[out] added_mass a (3 x 3) @param[out] damping b (3 x 3)
 void coefficients_from_potentials(const RadiationSolution& r, double rho_kg_m3, Eigen::Matrix3d& added_mass, Eigen::Matrix3d& damping);
 
+/// Roll normal n_4 = (y - y_c) n_z - (z - z_c) n_y (docs/theory.md §2) at a point of a panel.
+/// @param[in] q point (y, z) @param[in] n unit normal into the fluid @param[in] axis roll axis (y_c, z_c) @return n_4
+inline double roll_normal(const Eigen::Vector2d& q, const Eigen::Vector2d& n, const Eigen::Vector2d& axis) {
+  return (q.x() - axis.x()) * n.y() - (q.y() - axis.y()) * n.x();
+}
+
 /// Validation of input geometry: throws std::invalid_argument with a clear message (which piece, which point,
 /// what was expected) for: no pieces, fewer than 4 points, repeated consecutive points, non-finite values,
 /// first/last point not on z=0 (tolerance 1e-9*size), points above z=0, self-intersecting contour (including
