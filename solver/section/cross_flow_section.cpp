@@ -25,29 +25,14 @@ struct PiecePanels {
   std::vector<double> arc;  ///< midpoint arc lengths
 };
 
-/// Frank's straight panels of every piece (section_bem.cpp's rule: n = (t_z, -t_y), out of the body; waterline
-/// ends on z = 0 exactly).
+/// The panels of every piece (piece_panels, section_bem.h) and each piece's midpoint arc lengths.
 void build_panels(const SectionGeometry& g, std::vector<Panel>& panels, std::vector<PiecePanels>& pieces) {
   for (const SectionContour& c : g.pieces) {
-    std::vector<Vector2d> P = c.points;
-    if (c.submerged) {
-      P.push_back(P.front());
-    } else {
-      P.front().y() = 0.0;
-      P.back().y() = 0.0;
-    }
     PiecePanels pp;
     pp.first = static_cast<int>(panels.size());
     pp.closed = c.submerged;
     double s = 0.0;
-    for (std::size_t i = 0; i + 1 < P.size(); ++i) {
-      Panel p;
-      p.start = P[i];
-      p.end = P[i + 1];
-      p.midpoint = 0.5 * (P[i] + P[i + 1]);
-      const Vector2d t = P[i + 1] - P[i];
-      p.length = t.norm();
-      p.normal = Vector2d(t.y(), -t.x()) / p.length;
+    for (const Panel& p : piece_panels(c)) {
       pp.arc.push_back(s + 0.5 * p.length);
       s += p.length;
       panels.push_back(p);

@@ -100,29 +100,43 @@ struct Discretisation {
   std::vector<bool> closed;                    ///< per piece, fully submerged closed contour
 };
 
-/// Builds Frank's straight panels (one per pair of consecutive offset points).
-/// @param[in] g  validated geometry.
-/// @return the discretisation.
+}  // namespace
+
+std::vector<Panel> piece_panels(const SectionContour& piece, std::vector<Vector2d>* nodes) {
+  std::vector<Vector2d> P = piece.points;
+  if (piece.submerged) {
+    P.push_back(P.front());  // the closing panel: the node polyline ends where it starts
+  } else {
+    P.front().y() = 0.0;  // validated to be within 1e-9 size of z = 0: make it exact
+    P.back().y() = 0.0;
+  }
+  std::vector<Panel> panels;
+  for (std::size_t i = 0; i + 1 < P.size(); ++i) {
+    Panel p;
+    p.start = P[i];
+    p.end = P[i + 1];
+    p.midpoint = 0.5 * (P[i] + P[i + 1]);
+    const Vector2d t = P[i + 1] - P[i];
+    p.length = t.norm();
+    p.normal = Vector2d(t.y(), -t.x()) / p.length;  // right of travel: out of the body for starboard->port
+    panels.push_back(p);
+  }
+  if (nodes) *nodes = std::move(P);
+  return panels;
+}
+
+namespace {
+
+/// Frank's straight panels of every piece (piece_panels) with the per-piece data the Green function and the interior
+/// points need. @param[in] g validated geometry @return the discretisation
 Discretisation discretise(const SectionGeometry& g) {
   Discretisation d;
   for (const SectionContour& piece : g.pieces) {
-    std::vector<Vector2d> P = piece.points;
-    if (piece.submerged) {
-      P.push_back(P.front());  // the closing panel: the node polyline ends where it starts
-    } else {
-      P.front().y() = 0.0;  // validated to be within 1e-9 size of z = 0: make it exact
-      P.back().y() = 0.0;
-    }
+    std::vector<Vector2d> P;
+    const std::vector<Panel> panels = piece_panels(piece, &P);
     d.first_panel.push_back(static_cast<int>(d.panels.size()));
     std::vector<Vector2d> normals;
-    for (std::size_t i = 0; i + 1 < P.size(); ++i) {
-      Panel p;
-      p.start = P[i];
-      p.end = P[i + 1];
-      p.midpoint = 0.5 * (P[i] + P[i + 1]);
-      const Vector2d t = P[i + 1] - P[i];
-      p.length = t.norm();
-      p.normal = Vector2d(t.y(), -t.x()) / p.length;  // right of travel: out of the body for starboard->port
+    for (const Panel& p : panels) {
       normals.push_back(p.normal);
       d.panels.push_back(p);
     }

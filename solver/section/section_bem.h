@@ -225,6 +225,12 @@ class SectionSolver {
 /// @param[out] added_mass a (3 x 3) @param[out] damping b (3 x 3)
 void coefficients_from_potentials(const RadiationSolution& r, double rho_kg_m3, Eigen::Matrix3d& added_mass, Eigen::Matrix3d& damping);
 
+/// Frank's straight panels of one piece of a section (Frank 1967): one per pair of consecutive points, the waterline
+/// ends put on z = 0 exactly, a submerged piece closed by a last panel back to its first point; normals into the fluid
+/// n = (t_z, -t_y) for the point order starboard -> keel -> port.
+/// @param[in] piece a validated piece @param[out] nodes the node polyline of the panels (optional) @return the panels in order
+std::vector<Panel> piece_panels(const SectionContour& piece, std::vector<Eigen::Vector2d>* nodes = nullptr);
+
 /// Roll normal n_4 = (y - y_c) n_z - (z - z_c) n_y (docs/theory.md §2) at a point of a panel.
 /// @param[in] q point (y, z) @param[in] n unit normal into the fluid @param[in] axis roll axis (y_c, z_c) @return n_4
 inline double roll_normal(const Eigen::Vector2d& q, const Eigen::Vector2d& n, const Eigen::Vector2d& axis) {
